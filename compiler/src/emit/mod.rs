@@ -1,0 +1,187 @@
+//! From a validated module to text and binaries: WGSL, SPIR-V (binary and
+//! disassembly) and GLSL (one stage per file).
+//!
+//! Every backend's options are spelled out here in full rather than taken
+//! from naga's `Default`s: naga's SPIR-V default adds debug info in debug
+//! builds only, which would make the output depend on how lightc was built.
+
+use std::fmt;
+use std::str::FromStr;
+
+use rspirv::binary::Disassemble;
+
+use crate::lower::{Lowered, abi};
+
+/// An emitter failure.
+#[derive(Debug, thiserror::Error)]
+pub enum EmitError {
+    /// naga's WGSL writer failed.
+    #[error("WGSL backend: {0}")]
+    Wgsl(#[from] naga::back::wgsl::Error),
+    /// naga's SPIR-V writer failed.
+    #[error("SPIR-V backend: {0}")]
+    Spirv(#[from] naga::back::spv::Error),
+    /// naga's GLSL writer failed.
+    #[error("GLSL backend: {0}")]
+    Glsl(#[from] naga::back::glsl::Error),
+    /// The SPIR-V words could not be read back for disassembly.
+    #[error("SPIR-V disassembly: {0}")]
+    Disassembly(String),
+}
+
+/// A shader stage, for the one-stage-per-file GLSL output.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Stage {
+    /// The vertex stage (`.vert`).
+    Vertex,
+    /// The fragment stage (`.frag`).
+    Fragment,
+}
+
+impl Stage {
+    /// Both stages, vertex first.
+    pub const ALL: [Stage; 2] = [Stage::Vertex, Stage::Fragment];
+
+    /// The conventional file extension: `vert` or `frag`.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Stage::Vertex => "vert",
+            Stage::Fragment => "frag",
+        }
+    }
+
+    fn naga(self) -> (naga::ShaderStage, &'static str) {
+        match self {
+            Stage::Vertex => (naga::ShaderStage::Vertex, abi::VERTEX_ENTRY),
+            Stage::Fragment => (naga::ShaderStage::Fragment, abi::FRAGMENT_ENTRY),
+        }
+    }
+}
+
+/// A GLSL dialect and version.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum GlslVersion {
+    /// Desktop core GLSL: 330, 400, 410, 420, 430, 440, 450 or 460.
+    Desktop(u16),
+    /// GLSL ES: 300, 310 or 320.
+    Es(u16),
+}
+
+impl GlslVersion {
+    /// The versions lightc supports, in the form `FromStr` reads.
+    pub const SUPPORTED: &'static str = "330, 400, 410, 420, 430, 440, 450, 460, 300es, 310es, 320es";
+
+    fn naga(self) -> naga::back::glsl::Version {
+        match self {
+            GlslVersion::Desktop(v) => naga::back::glsl::Version::Desktop(v),
+            GlslVersion::Es(v) => naga::back::glsl::Version::new_gles(v),
+        }
+    }
+}
+
+impl Default for GlslVersion {
+    fn default() -> Self {
+        GlslVersion::Desktop(330)
+    }
+}
+
+impl fmt::Display for GlslVersion {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            GlslVersion::Desktop(v) => write!(f, "{v}"),
+            GlslVersion::Es(v) => write!(f, "{v}es"),
+        }
+    }
+}
+
+impl FromStr for GlslVersion {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let bad = || format!("unsupported GLSL version `{s}`; supported: {}", GlslVersion::SUPPORTED);
+        let (digits, es) = match s.strip_suffix("es").or_else(|| s.strip_suffix(" es")) {
+            Some(d) => (d, true),
+            None => (s, false),
+        };
+        let v: u16 = digits.parse().map_err(|_| bad())?;
+        let ok = if es { matches!(v, 300 | 310 | 320) } else { matches!(v, 330 | 400 | 410 | 420 | 430 | 440 | 450 | 460) };
+        if !ok {
+            return Err(bad());
+        }
+        Ok(if es { GlslVersion::Es(v) } else { GlslVersion::Desktop(v) })
+    }
+}
+
+/// SPIR-V output options.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct SpirvOptions {
+    /// Negate the clip-space y, for a Vulkan consumer with a positive
+    /// viewport height. Off by default: wgpu (and the WebGPU convention the
+    /// WGSL output follows) flips with a negative viewport instead.
+    pub flip_y: bool,
+}
+
+/// WGSL source for both entry points.
+pub fn wgsl(lowered: &Lowered) -> Result<String, EmitError> {
+    Ok(naga::back::wgsl::write_string(
+        &lowered.module,
+        &lowered.info,
+        naga::back::wgsl::WriterFlags::empty(),
+    )?)
+}
+
+/// A SPIR-V 1.0 module holding both entry points.
+pub fn spirv(lowered: &Lowered, options: SpirvOptions) -> Result<Vec<u32>, EmitError> {
+    use naga::back::spv::WriterFlags;
+    let mut flags = WriterFlags::LABEL_VARYINGS;
+    if options.flip_y {
+        flags |= WriterFlags::ADJUST_COORDINATE_SPACE;
+    }
+    let spv_options = naga::back::spv::Options {
+        lang_version: (1, 0),
+        flags,
+        ..naga::back::spv::Options::default()
+    };
+    Ok(naga::back::spv::write_vec(&lowered.module, &lowered.info, &spv_options, None)?)
+}
+
+/// The disassembly of SPIR-V words, one instruction a line.
+pub fn spirv_disassemble(words: &[u32]) -> Result<String, EmitError> {
+    let module = rspirv::dr::load_words(words).map_err(|e| EmitError::Disassembly(e.to_string()))?;
+    let mut text = module.disassemble();
+    text.push('\n');
+    Ok(text)
+}
+
+/// GLSL source for one stage.
+///
+/// The output follows GL's conventions (y up, depth −1 to 1), as naga's
+/// GLSL writer does by default, and binds the uniform block explicitly on
+/// versions that allow it (420 and up, ES 310 and up).
+pub fn glsl(lowered: &Lowered, version: GlslVersion, stage: Stage) -> Result<String, EmitError> {
+    use naga::back::glsl;
+    let mut binding_map = glsl::BindingMap::default();
+    binding_map.insert(
+        naga::ResourceBinding { group: abi::TRANSFORMS_GROUP, binding: abi::TRANSFORMS_BINDING },
+        0,
+    );
+    let options = glsl::Options {
+        version: version.naga(),
+        writer_flags: glsl::WriterFlags::ADJUST_COORDINATE_SPACE,
+        binding_map,
+        zero_initialize_workgroup_memory: false,
+    };
+    let (shader_stage, entry_point) = stage.naga();
+    let pipeline = glsl::PipelineOptions { shader_stage, entry_point: entry_point.into(), multiview: None };
+    let mut out = String::new();
+    let mut writer = glsl::Writer::new(
+        &mut out,
+        &lowered.module,
+        &lowered.info,
+        &options,
+        &pipeline,
+        naga::proc::BoundsCheckPolicies::default(),
+    )?;
+    writer.write()?;
+    Ok(out)
+}

@@ -1,0 +1,228 @@
+//! An interpreter of the IR, in f64 or, op by op, in f32 as a GPU computes.
+//!
+//! [`eval`] walks the arena once, forward. Every operation rounds to the
+//! chosen [`Real`] after each step, in the order the WGSL built-in's
+//! definition gives (`dot` sums left to right, `normalize` is
+//! `x / sqrt(dot(x, x))`), so the f32 run is the reference the GPU is held
+//! to, and the f64 run is held to the independent reference model.
+//!
+//! [`apply`] is the semantics of one operation; the builder's constant
+//! folder calls it too, so folding can never disagree with evaluation.
+
+mod value;
+
+pub use value::{Real, Value};
+
+use crate::ir::{Binary, Builtin, Expr, Handle, Input, Program, Type, Unary, Uniform};
+
+/// The values a program reads from outside: attributes, built-ins, uniforms.
+#[derive(Clone, Debug)]
+pub struct Env<R: Real> {
+    /// The object-space position attribute.
+    pub position: [R; 3],
+    /// The object-space normal attribute.
+    pub normal: [R; 3],
+    /// The fragment's facing.
+    pub front_facing: bool,
+    /// The uniform values.
+    pub uniforms: Uniforms<R>,
+}
+
+/// Uniform values, column-major.
+#[derive(Clone, Copy, Debug)]
+pub struct Uniforms<R: Real> {
+    /// Object → eye.
+    pub model_view: [[R; 4]; 4],
+    /// Eye → clip.
+    pub projection: [[R; 4]; 4],
+    /// Inverse transpose of the model-view's upper 3×3.
+    pub normal_matrix: [[R; 3]; 3],
+}
+
+impl Uniforms<f64> {
+    /// Uniforms for a model-view matrix, with its normal matrix and an
+    /// identity projection.
+    pub fn for_model_view(model_view: [[f64; 4]; 4]) -> Uniforms<f64> {
+        let mv = glam::DMat4::from_cols_array_2d(&model_view);
+        let nm = glam::DMat3::from_mat4(mv).inverse().transpose();
+        Uniforms {
+            model_view,
+            projection: crate::spec::IDENTITY,
+            normal_matrix: nm.to_cols_array_2d(),
+        }
+    }
+
+    /// The same values rounded to another precision.
+    pub fn to<R: Real>(&self) -> Uniforms<R> {
+        Uniforms {
+            model_view: self.model_view.map(|c| c.map(R::of)),
+            projection: self.projection.map(|c| c.map(R::of)),
+            normal_matrix: self.normal_matrix.map(|c| c.map(R::of)),
+        }
+    }
+}
+
+/// Evaluates every node and returns the whole arena's values.
+///
+/// `varyings`, when given, replaces the value of each [`Expr::Varying`]
+/// node (keyed by its handle) — the interpolated value a fragment sees.
+/// Without it a varying passes its vertex value through unchanged.
+pub fn eval_all<R: Real>(
+    program: &Program,
+    env: &Env<R>,
+    varyings: &[(Handle, Value<R>)],
+) -> Vec<Value<R>> {
+    let mut values: Vec<Value<R>> = Vec::with_capacity(program.nodes.len());
+    for (i, node) in program.nodes.iter().enumerate() {
+        let value = match node.expr {
+            Expr::Input(Input::Position) => Value::vec3(env.position),
+            Expr::Input(Input::Normal) => Value::vec3(env.normal),
+            Expr::Builtin(Builtin::FrontFacing) => Value::Bool(env.front_facing),
+            Expr::Uniform(Uniform::ModelView) => Value::mat4(env.uniforms.model_view),
+            Expr::Uniform(Uniform::Projection) => Value::mat4(env.uniforms.projection),
+            Expr::Uniform(Uniform::NormalMatrix) => Value::mat3(env.uniforms.normal_matrix),
+            Expr::Varying(inner) => varyings
+                .iter()
+                .find(|(h, _)| h.index() == i)
+                .map(|(_, v)| *v)
+                .unwrap_or(values[inner.index()]),
+            ref expr => {
+                let args: Vec<&Value<R>> =
+                    expr.operands().iter().map(|h| &values[h.index()]).collect();
+                apply(expr, node.ty, &args)
+            }
+        };
+        values.push(value);
+    }
+    values
+}
+
+/// Evaluates the program's colour.
+pub fn eval<R: Real>(program: &Program, env: &Env<R>) -> [R; 4] {
+    let values = eval_all(program, env, &[]);
+    values[program.color.index()].as_vec4()
+}
+
+/// The semantics of one operation on already-evaluated operands.
+///
+/// `ty` is the node's result type. Inputs, built-ins, uniforms and varyings
+/// have no operands to apply to; [`eval_all`] supplies them from the
+/// [`Env`], and here they are a logic error.
+pub fn apply<R: Real>(expr: &Expr, ty: Type, args: &[&Value<R>]) -> Value<R> {
+    use Value::{Bool, Float};
+    match *expr {
+        Expr::Const(c) => Value::of_const(c),
+        Expr::Input(_) | Expr::Builtin(_) | Expr::Uniform(_) | Expr::Varying(_) => {
+            unreachable!("{expr:?} has no operands to apply to")
+        }
+        Expr::Compose(_) => {
+            let mut out = [R::ZERO; 4];
+            let mut k = 0;
+            for arg in args {
+                let (v, n) = arg.float();
+                out[k..k + n].copy_from_slice(&v[..n]);
+                k += n;
+            }
+            Float(out, k as u8)
+        }
+        Expr::Splat(_, n) => {
+            let (v, _) = args[0].float();
+            Float([v[0]; 4], n)
+        }
+        Expr::Swizzle(_, ref pattern) => {
+            let (v, _) = args[0].float();
+            let mut out = [R::ZERO; 4];
+            for (o, &p) in out.iter_mut().zip(pattern) {
+                *o = v[p as usize];
+            }
+            Float(out, pattern.len() as u8)
+        }
+        Expr::Unary(op, _) => {
+            let (v, n) = args[0].float();
+            match op {
+                Unary::Neg => Float(v.map(|x| -x), n as u8),
+                Unary::Abs => Float(v.map(R::abs), n as u8),
+                Unary::Sqrt => Float(v.map(R::sqrt), n as u8),
+                Unary::Length => Float([R::sqrt(dot(&v[..n], &v[..n])), R::ZERO, R::ZERO, R::ZERO], 1),
+                Unary::Normalize => {
+                    let len = R::sqrt(dot(&v[..n], &v[..n]));
+                    Float(v.map(|x| x / len), n as u8)
+                }
+            }
+        }
+        Expr::Binary(op, _, _) => binary(op, ty, args[0], args[1]),
+        Expr::Clamp(..) => {
+            let (x, n) = args[0].float();
+            let (lo, _) = args[1].float();
+            let (hi, _) = args[2].float();
+            let mut out = [R::ZERO; 4];
+            for i in 0..n {
+                out[i] = x[i].max(lo[i]).min(hi[i]);
+            }
+            Float(out, n as u8)
+        }
+        Expr::Select { .. } => match args[0] {
+            Bool(true) => *args[1],
+            Bool(false) => *args[2],
+            other => unreachable!("select condition {other:?}"),
+        },
+    }
+}
+
+fn dot<R: Real>(a: &[R], b: &[R]) -> R {
+    let mut sum = a[0] * b[0];
+    for i in 1..a.len() {
+        sum = sum + a[i] * b[i];
+    }
+    sum
+}
+
+fn binary<R: Real>(op: Binary, ty: Type, a: &Value<R>, b: &Value<R>) -> Value<R> {
+    use Value::{Bool, Float};
+    if let (Value::Mat(m, columns, rows), Float(v, _)) = (a, b) {
+        debug_assert_eq!(op, Binary::Mul);
+        let mut out = [R::ZERO; 4];
+        for (r, o) in out.iter_mut().enumerate().take(*rows as usize) {
+            let mut sum = m[0][r] * v[0];
+            for c in 1..*columns as usize {
+                sum = sum + m[c][r] * v[c];
+            }
+            *o = sum;
+        }
+        return Float(out, *rows);
+    }
+    let (x, nx) = a.float();
+    let (y, ny) = b.float();
+    let n = ty.width().map_or(nx.max(ny), usize::from);
+    // Broadcast a scalar operand against a vector one.
+    let at = |v: &[R; 4], w: usize, i: usize| if w == 1 { v[0] } else { v[i] };
+    let zip = |f: &dyn Fn(R, R) -> R| {
+        let mut out = [R::ZERO; 4];
+        for (i, o) in out.iter_mut().enumerate().take(n) {
+            *o = f(at(&x, nx, i), at(&y, ny, i));
+        }
+        Float(out, n as u8)
+    };
+    match op {
+        Binary::Add => zip(&|p, q| p + q),
+        Binary::Sub => zip(&|p, q| p - q),
+        Binary::Mul => zip(&|p, q| p * q),
+        Binary::Div => zip(&|p, q| p / q),
+        Binary::Max => zip(&|p, q| p.max(q)),
+        Binary::Min => zip(&|p, q| p.min(q)),
+        Binary::Pow => zip(&|p, q| p.powf(q)),
+        Binary::Dot => Float([dot(&x[..nx], &y[..ny]), R::ZERO, R::ZERO, R::ZERO], 1),
+        Binary::Reflect => {
+            let k = R::TWO * dot(&y[..ny], &x[..nx]);
+            let mut out = [R::ZERO; 4];
+            for i in 0..nx {
+                out[i] = x[i] - k * y[i];
+            }
+            Float(out, nx as u8)
+        }
+        Binary::Less => Bool(x[0] < y[0]),
+        Binary::LessEqual => Bool(x[0] <= y[0]),
+        Binary::Greater => Bool(x[0] > y[0]),
+        Binary::GreaterEqual => Bool(x[0] >= y[0]),
+    }
+}

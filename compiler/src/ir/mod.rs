@@ -1,0 +1,494 @@
+//! The lighting IR: a typed SSA expression DAG in one arena.
+//!
+//! A [`Program`] is a list of [`Node`]s. Each node is an [`Expr`] whose
+//! operands are [`Handle`]s to *earlier* nodes, so the arena order is a
+//! topological order and every pass is a single forward walk. There is no
+//! control flow: the lighting equation is straight-line arithmetic, and its
+//! branches (spot cutoff, `f_i`, facing) are [`Expr::Select`]s.
+//!
+//! Both shader stages live in one DAG. [`Expr::Varying`] marks the edge where
+//! a value leaves the vertex stage and reaches the fragment stage
+//! interpolated. [`Program::stages`] derives each node's stage from that,
+//! and the lowering splits the DAG there into two entry points. The
+//! interpreter treats a varying as the identity (one sample), or substitutes
+//! interpolated values for it.
+//!
+//! Architecture invariant: this module knows nothing of naga.
+
+mod builder;
+mod print;
+mod verify;
+
+pub use builder::Builder;
+pub use verify::VerifyError;
+
+use std::fmt;
+
+/// A reference to a node of a [`Program`]: an index into its arena.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Handle(u32);
+
+impl Handle {
+    /// The node's index in the arena.
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+
+    pub(crate) fn new(index: usize) -> Handle {
+        Handle(u32::try_from(index).expect("IR arena exceeds u32"))
+    }
+}
+
+impl fmt::Display for Handle {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "%{}", self.0)
+    }
+}
+
+/// The scalar kinds a value can have.
+///
+/// `F32` is the only float today; the accuracy tiers add `F16` beside it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Scalar {
+    /// IEEE binary32.
+    F32,
+    /// A boolean, from comparisons and `front_facing`.
+    Bool,
+}
+
+/// The type of a node.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Type {
+    /// One scalar.
+    Scalar(Scalar),
+    /// A vector of 2, 3 or 4 scalars.
+    Vector(u8, Scalar),
+    /// A float matrix with `columns` columns of `rows` rows.
+    Matrix {
+        /// Number of columns.
+        columns: u8,
+        /// Number of rows.
+        rows: u8,
+    },
+}
+
+impl Type {
+    /// `f32`.
+    pub const F32: Type = Type::Scalar(Scalar::F32);
+    /// `bool`.
+    pub const BOOL: Type = Type::Scalar(Scalar::Bool);
+    /// `vec3<f32>`.
+    pub const VEC3: Type = Type::Vector(3, Scalar::F32);
+    /// `vec4<f32>`.
+    pub const VEC4: Type = Type::Vector(4, Scalar::F32);
+    /// `mat3x3<f32>`.
+    pub const MAT3: Type = Type::Matrix { columns: 3, rows: 3 };
+    /// `mat4x4<f32>`.
+    pub const MAT4: Type = Type::Matrix { columns: 4, rows: 4 };
+
+    /// The number of components of a scalar (1) or vector; `None` for matrices.
+    pub fn width(self) -> Option<u8> {
+        match self {
+            Type::Scalar(_) => Some(1),
+            Type::Vector(n, _) => Some(n),
+            Type::Matrix { .. } => None,
+        }
+    }
+
+    /// The scalar kind of a scalar or vector.
+    pub fn scalar(self) -> Option<Scalar> {
+        match self {
+            Type::Scalar(s) | Type::Vector(_, s) => Some(s),
+            Type::Matrix { .. } => Some(Scalar::F32),
+        }
+    }
+
+    /// Whether this is a float scalar or vector.
+    pub fn is_float(self) -> bool {
+        matches!(self, Type::Scalar(Scalar::F32) | Type::Vector(_, Scalar::F32))
+    }
+
+    /// A float scalar (`n == 1`) or vector of `n` components.
+    pub fn float(n: u8) -> Type {
+        if n == 1 { Type::F32 } else { Type::Vector(n, Scalar::F32) }
+    }
+}
+
+impl fmt::Display for Type {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let scalar = |s: Scalar| match s {
+            Scalar::F32 => "f32",
+            Scalar::Bool => "bool",
+        };
+        match *self {
+            Type::Scalar(s) => f.write_str(scalar(s)),
+            Type::Vector(n, s) => write!(f, "vec{n}<{}>", scalar(s)),
+            Type::Matrix { columns, rows } => write!(f, "mat{columns}x{rows}<f32>"),
+        }
+    }
+}
+
+/// A constant value.
+///
+/// Floats are held in f64: the f64 interpreter sees the exact value the
+/// spec gave, and the f32 interpreter and the lowering round it to f32, as
+/// the emitted literal is.
+#[derive(Clone, Copy, Debug)]
+pub enum Const {
+    /// A float scalar (`n == 1`) or vector; components past `n` are 0.
+    Float {
+        /// The components.
+        value: [f64; 4],
+        /// How many components are used.
+        n: u8,
+    },
+    /// A boolean.
+    Bool(bool),
+}
+
+impl Const {
+    /// A float scalar.
+    pub fn scalar(x: f64) -> Const {
+        Const::Float { value: [x, 0.0, 0.0, 0.0], n: 1 }
+    }
+
+    /// A float vector of the first `n` components of `value`.
+    pub fn vector(value: [f64; 4], n: u8) -> Const {
+        let mut v = [0.0; 4];
+        v[..n as usize].copy_from_slice(&value[..n as usize]);
+        Const::Float { value: v, n }
+    }
+
+    /// The constant's type.
+    pub fn ty(&self) -> Type {
+        match *self {
+            Const::Float { n, .. } => Type::float(n),
+            Const::Bool(_) => Type::BOOL,
+        }
+    }
+
+    /// Whether every component equals `x`.
+    pub fn is_all(&self, x: f64) -> bool {
+        match *self {
+            Const::Float { value, n } => value[..n as usize].iter().all(|&c| c == x),
+            Const::Bool(_) => false,
+        }
+    }
+
+    fn key(&self) -> ([u64; 4], u8) {
+        match *self {
+            // Normalise -0.0 apart from 0.0 by bits: they print differently
+            // and must not be merged.
+            Const::Float { value, n } => (value.map(f64::to_bits), n),
+            Const::Bool(b) => ([b as u64, 0, 0, 0], 0),
+        }
+    }
+}
+
+impl PartialEq for Const {
+    fn eq(&self, other: &Self) -> bool {
+        self.key() == other.key()
+    }
+}
+
+impl Eq for Const {}
+
+impl std::hash::Hash for Const {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        self.key().hash(state);
+    }
+}
+
+/// A per-vertex attribute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Input {
+    /// Object-space position, `vec3<f32>` at location 0.
+    Position,
+    /// Object-space normal, `vec3<f32>` at location 1.
+    Normal,
+}
+
+/// A fragment-stage built-in value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Builtin {
+    /// Whether the fragment belongs to a front-facing primitive.
+    FrontFacing,
+}
+
+/// A value the application supplies at run time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Uniform {
+    /// Object → eye, `mat4x4<f32>`, affine.
+    ModelView,
+    /// Eye → clip, `mat4x4<f32>`.
+    Projection,
+    /// The inverse transpose of the model-view's upper 3×3, `mat3x3<f32>`.
+    NormalMatrix,
+}
+
+impl Uniform {
+    /// The uniform's type.
+    pub fn ty(self) -> Type {
+        match self {
+            Uniform::ModelView | Uniform::Projection => Type::MAT4,
+            Uniform::NormalMatrix => Type::MAT3,
+        }
+    }
+
+    /// The uniform's name in the shader ABI.
+    pub fn name(self) -> &'static str {
+        match self {
+            Uniform::ModelView => "model_view",
+            Uniform::Projection => "projection",
+            Uniform::NormalMatrix => "normal_matrix",
+        }
+    }
+}
+
+/// One-operand operations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Unary {
+    /// `-x`.
+    Neg,
+    /// `|x|`, component-wise.
+    Abs,
+    /// `sqrt(x)`, component-wise.
+    Sqrt,
+    /// `x / length(x)` of a vector.
+    Normalize,
+    /// `length(x)` of a vector: a scalar.
+    Length,
+}
+
+/// Two-operand operations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Binary {
+    /// `a + b`, same types.
+    Add,
+    /// `a - b`, same types.
+    Sub,
+    /// `a * b`: same types component-wise, or a vector and a scalar, or a
+    /// matrix times a vector.
+    Mul,
+    /// `a / b`: same types, or a vector divided by a scalar.
+    Div,
+    /// `max(a, b)`, same types.
+    Max,
+    /// `min(a, b)`, same types.
+    Min,
+    /// `pow(a, b)`, same types; only reached with `a > 0` (see `lighting`).
+    Pow,
+    /// `dot(a, b)` of two vectors: a scalar.
+    Dot,
+    /// `reflect(a, b) = a - 2 dot(b, a) b` of two vectors.
+    Reflect,
+    /// `a < b` of two scalars.
+    Less,
+    /// `a <= b` of two scalars.
+    LessEqual,
+    /// `a > b` of two scalars.
+    Greater,
+    /// `a >= b` of two scalars.
+    GreaterEqual,
+}
+
+impl Binary {
+    /// Whether this is a comparison yielding `bool`.
+    pub fn is_comparison(self) -> bool {
+        matches!(
+            self,
+            Binary::Less | Binary::LessEqual | Binary::Greater | Binary::GreaterEqual
+        )
+    }
+}
+
+/// An expression: one node's operation and operands.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Expr {
+    /// A constant.
+    Const(Const),
+    /// A vertex attribute (vertex stage).
+    Input(Input),
+    /// A fragment built-in (fragment stage).
+    Builtin(Builtin),
+    /// A run-time uniform (either stage).
+    Uniform(Uniform),
+    /// A vertex-stage value, interpolated into the fragment stage.
+    Varying(Handle),
+    /// A vector built from scalars and vectors, in order.
+    Compose(Vec<Handle>),
+    /// A vector of `n` copies of a scalar.
+    Splat(Handle, u8),
+    /// Selected components of a vector, e.g. `.xyz` is `[0, 1, 2]`.
+    Swizzle(Handle, Vec<u8>),
+    /// A one-operand operation.
+    Unary(Unary, Handle),
+    /// A two-operand operation.
+    Binary(Binary, Handle, Handle),
+    /// `clamp(x, lo, hi)`, all the same type.
+    Clamp(Handle, Handle, Handle),
+    /// `condition ? accept : reject`, with a scalar `bool` condition.
+    Select {
+        /// The scalar condition.
+        condition: Handle,
+        /// The value when the condition holds.
+        accept: Handle,
+        /// The value otherwise.
+        reject: Handle,
+    },
+}
+
+impl Expr {
+    /// The node's operands, in order.
+    pub fn operands(&self) -> Vec<Handle> {
+        match *self {
+            Expr::Const(_) | Expr::Input(_) | Expr::Builtin(_) | Expr::Uniform(_) => vec![],
+            Expr::Varying(h) | Expr::Splat(h, _) | Expr::Swizzle(h, _) | Expr::Unary(_, h) => {
+                vec![h]
+            }
+            Expr::Compose(ref parts) => parts.clone(),
+            Expr::Binary(_, a, b) => vec![a, b],
+            Expr::Clamp(x, lo, hi) => vec![x, lo, hi],
+            Expr::Select { condition, accept, reject } => vec![condition, accept, reject],
+        }
+    }
+}
+
+/// One node of the arena: an expression and its type.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Node {
+    /// The operation.
+    pub expr: Expr,
+    /// The result type.
+    pub ty: Type,
+}
+
+/// Where a node's value is computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Stage {
+    /// Depends on neither stage's inputs: constants, uniforms and what is
+    /// computed from them alone. Lowered into whichever stage uses it.
+    Any,
+    /// Depends on vertex attributes.
+    Vertex,
+    /// Depends on varyings or fragment built-ins.
+    Fragment,
+}
+
+/// A lighting program: the arena and its two results.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Program {
+    /// The arena, in topological order.
+    pub nodes: Vec<Node>,
+    /// The clip-space position, `vec4<f32>`, vertex stage.
+    pub position: Handle,
+    /// The fragment colour, `vec4<f32>`.
+    pub color: Handle,
+}
+
+impl Program {
+    /// The node behind a handle.
+    pub fn node(&self, h: Handle) -> &Node {
+        &self.nodes[h.index()]
+    }
+
+    /// Each node's stage, indexed like `nodes`.
+    ///
+    /// Stages only ever rise along an edge (`Any` < `Vertex` < `Fragment`),
+    /// except through [`Expr::Varying`], which moves a vertex value into the
+    /// fragment stage. [`Program::verify`] rejects nodes that mix stages any
+    /// other way.
+    pub fn stages(&self) -> Vec<Stage> {
+        let mut stages: Vec<Stage> = Vec::with_capacity(self.nodes.len());
+        for node in &self.nodes {
+            let stage = match node.expr {
+                Expr::Input(_) => Stage::Vertex,
+                Expr::Builtin(_) | Expr::Varying(_) => Stage::Fragment,
+                ref expr => expr
+                    .operands()
+                    .iter()
+                    .map(|h| stages[h.index()])
+                    .max()
+                    .unwrap_or(Stage::Any),
+            };
+            stages.push(stage);
+        }
+        stages
+    }
+
+    /// Which nodes the results depend on, indexed like `nodes`.
+    pub fn live(&self) -> Vec<bool> {
+        let mut live = vec![false; self.nodes.len()];
+        live[self.position.index()] = true;
+        live[self.color.index()] = true;
+        for i in (0..self.nodes.len()).rev() {
+            if live[i] {
+                for h in self.nodes[i].expr.operands() {
+                    live[h.index()] = true;
+                }
+            }
+        }
+        live
+    }
+
+    /// The varyings that reach the colour, in arena order.
+    pub fn varyings(&self) -> Vec<Handle> {
+        let live = self.live();
+        (0..self.nodes.len())
+            .filter(|&i| live[i] && matches!(self.nodes[i].expr, Expr::Varying(_)))
+            .map(Handle::new)
+            .collect()
+    }
+
+    /// Whether any live node reads `input`.
+    pub fn uses(&self, expr: &Expr) -> bool {
+        let live = self.live();
+        self.nodes.iter().zip(live).any(|(node, live)| live && node.expr == *expr)
+    }
+
+    /// Drops the nodes the results do not depend on, renumbering the rest.
+    pub fn compact(&mut self) {
+        let live = self.live();
+        let mut map = vec![Handle(u32::MAX); self.nodes.len()];
+        let mut nodes = Vec::new();
+        for (i, node) in self.nodes.iter().enumerate() {
+            if !live[i] {
+                continue;
+            }
+            let mut node = node.clone();
+            node.expr.remap(|h| map[h.index()]);
+            map[i] = Handle::new(nodes.len());
+            nodes.push(node);
+        }
+        self.position = map[self.position.index()];
+        self.color = map[self.color.index()];
+        self.nodes = nodes;
+    }
+}
+
+impl Expr {
+    /// Rewrites every operand handle through `f`.
+    pub fn remap(&mut self, mut f: impl FnMut(Handle) -> Handle) {
+        match self {
+            Expr::Const(_) | Expr::Input(_) | Expr::Builtin(_) | Expr::Uniform(_) => {}
+            Expr::Varying(h) | Expr::Splat(h, _) | Expr::Swizzle(h, _) | Expr::Unary(_, h) => {
+                *h = f(*h)
+            }
+            Expr::Compose(parts) => parts.iter_mut().for_each(|h| *h = f(*h)),
+            Expr::Binary(_, a, b) => {
+                *a = f(*a);
+                *b = f(*b);
+            }
+            Expr::Clamp(x, lo, hi) => {
+                *x = f(*x);
+                *lo = f(*lo);
+                *hi = f(*hi);
+            }
+            Expr::Select { condition, accept, reject } => {
+                *condition = f(*condition);
+                *accept = f(*accept);
+                *reject = f(*reject);
+            }
+        }
+    }
+}

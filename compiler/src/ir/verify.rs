@@ -1,0 +1,165 @@
+//! The IR verifier: the invariants every pass may assume.
+//!
+//! [`Program::verify`] checks, for every node:
+//!
+//! 1. its operands are earlier nodes (the arena is in topological order);
+//! 2. its operands have the types its operation needs, and its recorded
+//!    type is the one those operands give;
+//! 3. it does not combine a vertex-stage value with a fragment-stage one
+//!    except through a [`Expr::Varying`], and a varying's operand is not a
+//!    fragment value;
+//! 4. constants are finite and representable in f32;
+//!
+//! and that `position` is a vertex-stage (or constant) `vec4<f32>` and
+//! `color` a `vec4<f32>`.
+
+use super::{Binary, Const, Expr, Handle, Program, Scalar, Stage, Type, Unary};
+
+/// A broken invariant, naming the node.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("IR node {node}: {message}")]
+pub struct VerifyError {
+    /// The offending node.
+    pub node: Handle,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl Program {
+    /// Checks the invariants listed in this module's documentation.
+    pub fn verify(&self) -> Result<(), VerifyError> {
+        let stages = self.stages();
+        for (i, node) in self.nodes.iter().enumerate() {
+            let here = Handle::new(i);
+            let fail = |message: String| Err(VerifyError { node: here, message });
+            let operands = node.expr.operands();
+            if let Some(h) = operands.iter().find(|h| h.index() >= i) {
+                return fail(format!("operand {h} is not an earlier node"));
+            }
+            let t = |h: &Handle| self.nodes[h.index()].ty;
+            let mixed = operands.iter().any(|h| stages[h.index()] == Stage::Vertex)
+                && operands.iter().any(|h| stages[h.index()] == Stage::Fragment);
+            if mixed {
+                return fail("mixes vertex and fragment values without a varying".into());
+            }
+            let expected = match &node.expr {
+                Expr::Const(c) => {
+                    if let Const::Float { value, .. } = c {
+                        if value.iter().any(|x| !x.is_finite() || x.abs() > f32::MAX as f64) {
+                            return fail(format!("constant {c} is not a finite f32"));
+                        }
+                    }
+                    c.ty()
+                }
+                Expr::Input(_) => Type::VEC3,
+                Expr::Builtin(_) => Type::BOOL,
+                Expr::Uniform(u) => u.ty(),
+                Expr::Varying(h) => {
+                    if stages[h.index()] == Stage::Fragment {
+                        return fail("varying of a fragment value".into());
+                    }
+                    if !t(h).is_float() {
+                        return fail("varying of a non-float".into());
+                    }
+                    t(h)
+                }
+                Expr::Compose(parts) => {
+                    if parts.iter().any(|p| !t(p).is_float()) {
+                        return fail("compose of a non-float".into());
+                    }
+                    let n: u8 = parts.iter().map(|p| t(p).width().unwrap_or(0)).sum();
+                    if !(2..=4).contains(&n) {
+                        return fail(format!("compose of {n} components"));
+                    }
+                    Type::float(n)
+                }
+                Expr::Splat(h, n) => {
+                    if t(h) != Type::F32 || !(2..=4).contains(n) {
+                        return fail("splat needs an f32 and a width of 2 to 4".into());
+                    }
+                    Type::float(*n)
+                }
+                Expr::Swizzle(h, pattern) => {
+                    let width = t(h).width().unwrap_or(0);
+                    if width < 2 || pattern.is_empty() || pattern.len() > 4 {
+                        return fail("swizzle needs a vector and 1 to 4 components".into());
+                    }
+                    if pattern.iter().any(|&p| p >= width) {
+                        return fail("swizzle component out of range".into());
+                    }
+                    Type::float(pattern.len() as u8)
+                }
+                Expr::Unary(op, h) => {
+                    let ty = t(h);
+                    if !ty.is_float() {
+                        return fail("unary operation on a non-float".into());
+                    }
+                    match op {
+                        Unary::Length if ty.width() > Some(1) => Type::F32,
+                        Unary::Normalize | Unary::Length if ty.width() == Some(1) => {
+                            return fail("normalize and length need a vector".into());
+                        }
+                        _ => ty,
+                    }
+                }
+                Expr::Binary(op, a, b) => match binary_type(*op, t(a), t(b)) {
+                    Some(ty) => ty,
+                    None => return fail(format!("{op:?} of {} and {}", t(a), t(b))),
+                },
+                Expr::Clamp(x, lo, hi) => {
+                    if !t(x).is_float() || t(lo) != t(x) || t(hi) != t(x) {
+                        return fail("clamp needs three equal float types".into());
+                    }
+                    t(x)
+                }
+                Expr::Select { condition, accept, reject } => {
+                    if t(condition) != Type::BOOL || t(accept) != t(reject) {
+                        return fail("select needs a bool and two equal types".into());
+                    }
+                    t(accept)
+                }
+            };
+            if expected != node.ty {
+                return fail(format!("recorded type {} but operands give {expected}", node.ty));
+            }
+        }
+        let check_root = |h: Handle, name: &str| {
+            let bad = |message: String| Err(VerifyError { node: h, message });
+            match self.nodes.get(h.index()) {
+                None => bad(format!("{name} is out of the arena")),
+                Some(node) if node.ty != Type::VEC4 => bad(format!("{name} is {}", node.ty)),
+                Some(_) => Ok(()),
+            }
+        };
+        check_root(self.position, "position")?;
+        check_root(self.color, "color")?;
+        if stages[self.position.index()] == Stage::Fragment {
+            return Err(VerifyError { node: self.position, message: "position is a fragment value".into() });
+        }
+        Ok(())
+    }
+}
+
+fn binary_type(op: Binary, a: Type, b: Type) -> Option<Type> {
+    let float = a.is_float() && b.is_float();
+    match op {
+        Binary::Add | Binary::Sub | Binary::Max | Binary::Min | Binary::Pow => {
+            (float && a == b).then_some(a)
+        }
+        Binary::Mul => match (a, b) {
+            (Type::Matrix { columns, rows }, Type::Vector(n, Scalar::F32)) if columns == n => {
+                Some(Type::float(rows))
+            }
+            _ if float && a == b => Some(a),
+            _ if float && a.width() == Some(1) => Some(b),
+            _ if float && b.width() == Some(1) => Some(a),
+            _ => None,
+        },
+        Binary::Div => (float && (a == b || b.width() == Some(1))).then_some(a),
+        Binary::Dot => (float && a == b && a.width() > Some(1)).then_some(Type::F32),
+        Binary::Reflect => (float && a == b && a.width() > Some(1)).then_some(a),
+        Binary::Less | Binary::LessEqual | Binary::Greater | Binary::GreaterEqual => {
+            (a == Type::F32 && b == Type::F32).then_some(Type::BOOL)
+        }
+    }
+}

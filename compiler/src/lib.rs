@@ -1,0 +1,189 @@
+//! lightc compiles a declarative lighting spec to GPU shaders.
+//!
+//! ```text
+//!  RON text ─spec─▶ Scene ─lighting─▶ ir::Program ─lower─▶ naga::Module ─emit─▶ WGSL
+//!                     │                   │                                     SPIR-V
+//!                     ▼                   ▼                                     GLSL
+//!               reference (f64)     interp (f64, f32)
+//! ```
+//!
+//! The same calls serve the `lightc` binary, build scripts and a user's own
+//! tests:
+//!
+//! ```
+//! let scene = lightc::spec::parse(b"Scene()", "inline.ron").unwrap();
+//! let compiled = lightc::compile(&scene, &lightc::Options::default()).unwrap();
+//! let wgsl = compiled.wgsl().unwrap();
+//! assert!(wgsl.contains("fn vs_main"));
+//!
+//! // GL's defaults at the origin, facing the light: 0 + 0.2·0.2 + 0.8·1·1.
+//! let sample = lightc::Sample { position: [0.0; 3], normal: [0.0, 0.0, 1.0] };
+//! let rgba = compiled.eval(&sample, lightc::Face::Front, lightc::Precision::F64);
+//! assert_eq!(rgba.map(|c| c as f32), [0.84, 0.84, 0.84, 1.0]);
+//! ```
+
+pub mod emit;
+pub mod interp;
+pub mod ir;
+pub mod lighting;
+pub mod lower;
+pub mod reference;
+pub mod samples;
+pub mod spec;
+
+pub use emit::{EmitError, GlslVersion, SpirvOptions, Stage};
+pub use lower::LowerError;
+pub use spec::{Light, Material, Model, Scene, Shading, SpecError};
+
+/// Which face of a primitive is being lit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Face {
+    /// The front face, lit with the front material.
+    #[default]
+    Front,
+    /// The back face: with `two_side`, the back material and the negated normal;
+    /// without it, the same colour as the front.
+    Back,
+}
+
+/// The arithmetic the interpreter evaluates in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Precision {
+    /// f64 throughout: held to the reference model.
+    #[default]
+    F64,
+    /// f32, rounded after every operation, as a GPU computes.
+    F32,
+}
+
+/// One point to evaluate the lighting at, in object space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// The object-space position.
+    pub position: [f64; 3],
+    /// The object-space normal (not necessarily unit).
+    pub normal: [f64; 3],
+}
+
+/// Compilation options.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Options {
+    /// SPIR-V output options.
+    pub spirv: SpirvOptions,
+}
+
+/// Any error lightc reports.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// The spec is invalid.
+    #[error(transparent)]
+    Spec(#[from] SpecError),
+    /// Lowering failed (a lightc bug, reported rather than panicking).
+    #[error(transparent)]
+    Lower(#[from] LowerError),
+    /// A backend failed.
+    #[error(transparent)]
+    Emit(#[from] EmitError),
+}
+
+/// A compiled scene: its IR and the validated naga module.
+#[derive(Debug)]
+pub struct Compiled {
+    scene: Scene,
+    options: Options,
+    program: ir::Program,
+    lowered: lower::Lowered,
+}
+
+/// Compiles a scene to its IR and a validated naga module.
+pub fn compile(scene: &Scene, options: &Options) -> Result<Compiled, Error> {
+    let program = lighting::build(scene, lighting::BuildOptions::default());
+    let lowered = lower::lower(&program)?;
+    Ok(Compiled { scene: scene.clone(), options: *options, program, lowered })
+}
+
+/// Loads the spec at `path` and compiles it.
+pub fn compile_file(path: impl AsRef<std::path::Path>, options: &Options) -> Result<Compiled, Error> {
+    let scene = spec::load(path.as_ref())?;
+    compile(&scene, options)
+}
+
+impl Compiled {
+    /// The scene this was compiled from.
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
+    /// The lighting IR.
+    pub fn program(&self) -> &ir::Program {
+        &self.program
+    }
+
+    /// The validated naga module and its analysis.
+    pub fn lowered(&self) -> &lower::Lowered {
+        &self.lowered
+    }
+
+    /// The IR as text.
+    pub fn ir_text(&self) -> String {
+        self.program.to_string()
+    }
+
+    /// WGSL for both entry points.
+    pub fn wgsl(&self) -> Result<String, EmitError> {
+        emit::wgsl(&self.lowered)
+    }
+
+    /// A SPIR-V binary holding both entry points.
+    pub fn spirv(&self) -> Result<Vec<u32>, EmitError> {
+        emit::spirv(&self.lowered, self.options.spirv)
+    }
+
+    /// The SPIR-V binary's disassembly.
+    pub fn spirv_asm(&self) -> Result<String, EmitError> {
+        emit::spirv_disassemble(&self.spirv()?)
+    }
+
+    /// GLSL for one stage.
+    pub fn glsl(&self, version: GlslVersion, stage: Stage) -> Result<String, EmitError> {
+        emit::glsl(&self.lowered, version, stage)
+    }
+
+    /// The colour at a sample, with the spec's `model_view` and the IR
+    /// interpreter in the given precision.
+    pub fn eval(&self, sample: &Sample, face: Face, precision: Precision) -> [f64; 4] {
+        let uniforms = interp::Uniforms::for_model_view(self.scene.model_view);
+        self.eval_with(sample, face, precision, &uniforms)
+    }
+
+    /// The colour at a sample with explicit uniform values.
+    pub fn eval_with(
+        &self,
+        sample: &Sample,
+        face: Face,
+        precision: Precision,
+        uniforms: &interp::Uniforms<f64>,
+    ) -> [f64; 4] {
+        let front_facing = face == Face::Front;
+        match precision {
+            Precision::F64 => {
+                let env = interp::Env {
+                    position: sample.position,
+                    normal: sample.normal,
+                    front_facing,
+                    uniforms: *uniforms,
+                };
+                interp::eval(&self.program, &env)
+            }
+            Precision::F32 => {
+                let env = interp::Env {
+                    position: sample.position.map(|x| x as f32),
+                    normal: sample.normal.map(|x| x as f32),
+                    front_facing,
+                    uniforms: uniforms.to::<f32>(),
+                };
+                interp::eval(&self.program, &env).map(f64::from)
+            }
+        }
+    }
+}

@@ -1,0 +1,267 @@
+//! The `lightc` command line: a thin layer over the library.
+//!
+//! Exit codes: 0 success, 1 bad input (an invalid spec or samples file, or
+//! an output that cannot be written), 2 bad usage.
+
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+
+use lightc::{Compiled, Face, GlslVersion, Options, Precision, SpirvOptions, Stage};
+
+#[derive(Parser, Debug)]
+#[command(name = "lightc", version, about = "Compile declarative lighting specs to WGSL, SPIR-V and GLSL")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Compile a spec to a shader target.
+    Compile {
+        /// The spec file (RON).
+        spec: PathBuf,
+        /// The output language.
+        #[arg(long, value_enum)]
+        target: Target,
+        /// The GLSL version: 330, 400, 410, 420, 430, 440, 450, 460, 300es, 310es, 320es.
+        #[arg(long, default_value = "330", value_parser = parse_glsl_version)]
+        glsl_version: GlslVersion,
+        /// The GLSL stage to write (required when GLSL goes to stdout).
+        #[arg(long, value_enum)]
+        stage: Option<StageArg>,
+        /// Output path; for GLSL without --stage, PATH.vert and PATH.frag are written.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Negate clip-space y in SPIR-V, for Vulkan with a positive viewport height.
+        #[arg(long)]
+        spirv_flip_y: bool,
+    },
+    /// Check a spec and print a one-line summary.
+    Check {
+        /// The spec file (RON).
+        spec: PathBuf,
+    },
+    /// Print the lighting IR of a spec.
+    Ir {
+        /// The spec file (RON).
+        spec: PathBuf,
+    },
+    /// Evaluate the lighting at samples, one `r,g,b,a` line per sample.
+    Eval {
+        /// The spec file (RON).
+        spec: PathBuf,
+        /// The samples: one `px,py,pz,nx,ny,nz` line each, object space.
+        #[arg(long)]
+        samples: PathBuf,
+        /// Which face's colour to print.
+        #[arg(long, value_enum, default_value = "front")]
+        face: FaceArg,
+        /// Who computes: the IR interpreter in f64 or in f32, or the
+        /// independent f64 reference model of the GL equation.
+        #[arg(long, value_enum, default_value = "interp")]
+        evaluator: Evaluator,
+        /// Print each component as the shortest text that reads back to the
+        /// same f32 (default) or f64.
+        #[arg(long, value_enum, default_value = "f32")]
+        print: PrintPrecision,
+    },
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum Target {
+    Wgsl,
+    Spirv,
+    SpirvAsm,
+    Glsl,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug)]
+enum StageArg {
+    Vertex,
+    Fragment,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug)]
+enum FaceArg {
+    Front,
+    Back,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug)]
+enum Evaluator {
+    /// The IR interpreter in f64.
+    Interp,
+    /// The IR interpreter in f32, op by op, as a GPU computes.
+    InterpF32,
+    /// The independent f64 reference model.
+    Reference,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug)]
+enum PrintPrecision {
+    F32,
+    F64,
+}
+
+fn parse_glsl_version(s: &str) -> Result<GlslVersion, String> {
+    s.parse()
+}
+
+/// A failure with its exit code.
+struct Failure {
+    code: u8,
+    message: String,
+}
+
+impl Failure {
+    fn input(message: impl std::fmt::Display) -> Failure {
+        Failure { code: 1, message: message.to_string() }
+    }
+
+    fn usage(message: impl std::fmt::Display) -> Failure {
+        Failure { code: 2, message: format!("error: {message}") }
+    }
+}
+
+impl From<lightc::Error> for Failure {
+    fn from(e: lightc::Error) -> Failure {
+        match e {
+            lightc::Error::Spec(e) => Failure::input(e),
+            other => Failure::input(format!("error: internal compiler error, please report it: {other}")),
+        }
+    }
+}
+
+impl From<lightc::EmitError> for Failure {
+    fn from(e: lightc::EmitError) -> Failure {
+        lightc::Error::Emit(e).into()
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli.command) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => {
+            let mut stderr = std::io::stderr().lock();
+            let _ = writeln!(stderr, "{}", failure.message.trim_end());
+            ExitCode::from(failure.code)
+        }
+    }
+}
+
+fn compile(spec: &Path, options: &Options) -> Result<Compiled, Failure> {
+    Ok(lightc::compile_file(spec, options)?)
+}
+
+fn write_output(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
+    std::fs::write(path, bytes)
+        .map_err(|e| Failure::input(format!("error: cannot write {}: {e}", path.display())))
+}
+
+fn write_stdout(bytes: &[u8]) -> Result<(), Failure> {
+    let mut stdout = std::io::stdout().lock();
+    match stdout.write_all(bytes).and_then(|()| stdout.flush()) {
+        // A closed pipe (`lightc ... | head`) is not an error.
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(Failure::input(format!("error: cannot write to stdout: {e}")))
+        }
+        _ => Ok(()),
+    }
+}
+
+fn run(command: Command) -> Result<(), Failure> {
+    match command {
+        Command::Compile { spec, target, glsl_version, stage, output, spirv_flip_y } => {
+            if target != Target::Glsl && stage.is_some() {
+                return Err(Failure::usage("--stage applies only to --target glsl"));
+            }
+            let options = Options { spirv: SpirvOptions { flip_y: spirv_flip_y } };
+            let compiled = compile(&spec, &options)?;
+            let emit = |bytes: Vec<u8>, path: Option<&Path>| match path {
+                Some(path) => write_output(path, &bytes),
+                None => write_stdout(&bytes),
+            };
+            match target {
+                Target::Wgsl => emit(compiled.wgsl()?.into_bytes(), output.as_deref()),
+                Target::SpirvAsm => emit(compiled.spirv_asm()?.into_bytes(), output.as_deref()),
+                Target::Spirv => {
+                    if output.is_none() && std::io::stdout().is_terminal() {
+                        return Err(Failure::usage(
+                            "refusing to write binary SPIR-V to a terminal; use -o PATH or redirect stdout",
+                        ));
+                    }
+                    let bytes = compiled.spirv()?.iter().flat_map(|w| w.to_le_bytes()).collect();
+                    emit(bytes, output.as_deref())
+                }
+                Target::Glsl => match (stage, output) {
+                    (Some(stage), output) => {
+                        let stage = match stage {
+                            StageArg::Vertex => Stage::Vertex,
+                            StageArg::Fragment => Stage::Fragment,
+                        };
+                        emit(compiled.glsl(glsl_version, stage)?.into_bytes(), output.as_deref())
+                    }
+                    (None, Some(output)) => {
+                        for stage in Stage::ALL {
+                            let mut path = output.clone().into_os_string();
+                            path.push(".");
+                            path.push(stage.extension());
+                            write_output(Path::new(&path), compiled.glsl(glsl_version, stage)?.as_bytes())?;
+                        }
+                        Ok(())
+                    }
+                    (None, None) => Err(Failure::usage(
+                        "GLSL is one file per stage: give --stage vertex|fragment, or -o PATH to write PATH.vert and PATH.frag",
+                    )),
+                },
+            }
+        }
+        Command::Check { spec } => {
+            let compiled = compile(&spec, &Options::default())?;
+            let scene = compiled.scene();
+            let line = format!(
+                "ok: {}: {} light(s), {:?}, {:?}{}, {} IR nodes\n",
+                spec.display(),
+                scene.lights.len(),
+                scene.shading,
+                scene.model,
+                if scene.two_side { ", two-sided" } else { "" },
+                compiled.program().nodes.len(),
+            );
+            write_stdout(line.as_bytes())
+        }
+        Command::Ir { spec } => {
+            let compiled = compile(&spec, &Options::default())?;
+            write_stdout(compiled.ir_text().as_bytes())
+        }
+        Command::Eval { spec, samples, face, evaluator, print } => {
+            let compiled = compile(&spec, &Options::default())?;
+            let text = std::fs::read_to_string(&samples)
+                .map_err(|e| Failure::input(format!("error: cannot read {}: {e}", samples.display())))?;
+            let samples = lightc::samples::parse(&text, &samples.display().to_string())
+                .map_err(|e| Failure::input(format!("error: {e}")))?;
+            let face = match face {
+                FaceArg::Front => Face::Front,
+                FaceArg::Back => Face::Back,
+            };
+            let mut out = String::new();
+            for sample in &samples {
+                let rgba = match evaluator {
+                    Evaluator::Interp => compiled.eval(sample, face, Precision::F64),
+                    Evaluator::InterpF32 => compiled.eval(sample, face, Precision::F32),
+                    Evaluator::Reference => {
+                        lightc::reference::shade(compiled.scene(), sample.position, sample.normal, face)
+                    }
+                };
+                out.push_str(&lightc::samples::format_color(rgba, matches!(print, PrintPrecision::F32)));
+                out.push('\n');
+            }
+            write_stdout(out.as_bytes())
+        }
+    }
+}

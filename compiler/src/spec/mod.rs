@@ -1,0 +1,181 @@
+//! The scene spec: the RON format users write, resolved to OpenGL's initial values.
+//!
+//! [`Scene`] is the checked, fully defaulted form every later stage reads. It is
+//! produced only by [`parse`] (from text) or [`load`] (from a file), which run
+//! [`check`] so that every `Scene` obeys the invariants listed on [`check`].
+
+mod raw;
+
+pub use raw::{RawLight, RawMaterial, RawScene};
+
+/// How often the lighting equation is evaluated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Deserialize)]
+pub enum Shading {
+    /// Gouraud: the colour is computed in the vertex stage and interpolated.
+    #[default]
+    PerVertex,
+    /// The eye-space position and normal are interpolated, the normal is
+    /// renormalised, and the colour is computed in the fragment stage.
+    PerFragment,
+}
+
+/// The specular model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Deserialize)]
+pub enum Model {
+    /// OpenGL's fixed-function model: `(n ⊙ ĥ)^s` with the half vector.
+    #[default]
+    BlinnPhong,
+    /// Phong's mirror lobe: `(reflect(−L, n) ⊙ V)^s`.
+    Phong,
+    /// Diffuse only: no specular term at all.
+    Lambert,
+}
+
+/// A material: GL's `glMaterialfv` state for one face.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Material {
+    /// `GL_AMBIENT`, initially (0.2, 0.2, 0.2, 1).
+    pub ambient: [f64; 4],
+    /// `GL_DIFFUSE`, initially (0.8, 0.8, 0.8, 1). Its alpha is the result's alpha.
+    pub diffuse: [f64; 4],
+    /// `GL_SPECULAR`, initially (0, 0, 0, 1).
+    pub specular: [f64; 4],
+    /// `GL_EMISSION`, initially (0, 0, 0, 1).
+    pub emission: [f64; 4],
+    /// `GL_SHININESS`, in [0, 128], initially 0.
+    pub shininess: f64,
+}
+
+impl Default for Material {
+    fn default() -> Self {
+        Material {
+            ambient: [0.2, 0.2, 0.2, 1.0],
+            diffuse: [0.8, 0.8, 0.8, 1.0],
+            specular: [0.0, 0.0, 0.0, 1.0],
+            emission: [0.0, 0.0, 0.0, 1.0],
+            shininess: 0.0,
+        }
+    }
+}
+
+/// A light: GL's `glLightfv` state, in eye space.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Light {
+    /// `GL_POSITION`, homogeneous; `w == 0` is a directional light.
+    pub position: [f64; 4],
+    /// `GL_AMBIENT`, initially (0, 0, 0, 1).
+    pub ambient: [f64; 4],
+    /// `GL_DIFFUSE`: (1, 1, 1, 1) for light 0, (0, 0, 0, 1) otherwise.
+    pub diffuse: [f64; 4],
+    /// `GL_SPECULAR`: (1, 1, 1, 1) for light 0, (0, 0, 0, 1) otherwise.
+    pub specular: [f64; 4],
+    /// `GL_SPOT_DIRECTION`, initially (0, 0, −1).
+    pub spot_direction: [f64; 3],
+    /// `GL_SPOT_EXPONENT`, in [0, 128], initially 0.
+    pub spot_exponent: f64,
+    /// `GL_SPOT_CUTOFF` in degrees, in [0, 90] or exactly 180 (no spot), initially 180.
+    pub spot_cutoff: f64,
+    /// `GL_CONSTANT_ATTENUATION`, ≥ 0, initially 1.
+    pub constant_attenuation: f64,
+    /// `GL_LINEAR_ATTENUATION`, ≥ 0, initially 0.
+    pub linear_attenuation: f64,
+    /// `GL_QUADRATIC_ATTENUATION`, ≥ 0, initially 0.
+    pub quadratic_attenuation: f64,
+}
+
+impl Light {
+    /// GL's initial state for light number `index`: light 0 alone is white.
+    pub fn gl_default(index: usize) -> Light {
+        let white = if index == 0 { [1.0; 4] } else { [0.0, 0.0, 0.0, 1.0] };
+        Light {
+            position: [0.0, 0.0, 1.0, 0.0],
+            ambient: [0.0, 0.0, 0.0, 1.0],
+            diffuse: white,
+            specular: white,
+            spot_direction: [0.0, 0.0, -1.0],
+            spot_exponent: 0.0,
+            spot_cutoff: 180.0,
+            constant_attenuation: 1.0,
+            linear_attenuation: 0.0,
+            quadratic_attenuation: 0.0,
+        }
+    }
+
+    /// Whether this is a directional light (`position.w == 0`).
+    pub fn is_directional(&self) -> bool {
+        self.position[3] == 0.0
+    }
+
+    /// Whether this light is a spotlight (`spot_cutoff != 180`).
+    pub fn is_spot(&self) -> bool {
+        self.spot_cutoff != 180.0
+    }
+}
+
+/// A checked scene with every field resolved.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    /// Where the colour is computed.
+    pub shading: Shading,
+    /// The specular model.
+    pub model: Model,
+    /// `GL_LIGHT_MODEL_LOCAL_VIEWER`.
+    pub local_viewer: bool,
+    /// `GL_LIGHT_MODEL_TWO_SIDE`.
+    pub two_side: bool,
+    /// `GL_LIGHT_MODEL_COLOR_CONTROL == GL_SEPARATE_SPECULAR_COLOR`.
+    pub separate_specular: bool,
+    /// `GL_LIGHT_MODEL_AMBIENT`, initially (0.2, 0.2, 0.2, 1).
+    pub scene_ambient: [f64; 4],
+    /// `GL_NORMALIZE`.
+    pub normalize: bool,
+    /// The default model-view matrix, column-major. Its last row is (0, 0, 0, 1)
+    /// and its upper 3×3 is invertible.
+    pub model_view: [[f64; 4]; 4],
+    /// The front material.
+    pub front: Material,
+    /// The back material; `None` means the front material is used for back faces.
+    pub back: Option<Material>,
+    /// The lights, at most [`MAX_LIGHTS`].
+    pub lights: Vec<Light>,
+}
+
+/// The most lights one scene may have.
+///
+/// OpenGL guarantees 8. Each light adds a fixed block of code to the shader,
+/// and 32 keeps the worst-case shader comfortably inside every driver's limits.
+pub const MAX_LIGHTS: usize = 32;
+
+/// The identity matrix, the default `model_view`.
+pub const IDENTITY: [[f64; 4]; 4] = [
+    [1.0, 0.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 0.0],
+    [0.0, 0.0, 0.0, 1.0],
+];
+
+impl Default for Scene {
+    /// GL's initial lighting state: one white directional light along +z.
+    fn default() -> Self {
+        Scene {
+            shading: Shading::PerVertex,
+            model: Model::BlinnPhong,
+            local_viewer: false,
+            two_side: false,
+            separate_specular: false,
+            scene_ambient: [0.2, 0.2, 0.2, 1.0],
+            normalize: false,
+            model_view: IDENTITY,
+            front: Material::default(),
+            back: None,
+            lights: vec![Light::gl_default(0)],
+        }
+    }
+}
+
+impl Scene {
+    /// The material lighting back faces: `back`, or `front` when there is none.
+    pub fn back_material(&self) -> &Material {
+        self.back.as_ref().unwrap_or(&self.front)
+    }
+}

@@ -1,0 +1,121 @@
+//! Every output of every spec, in both shading frequencies, through naga's
+//! own front end and validator, `spirv-val` and `glslangValidator`.
+//!
+//! The external tools come from Debian's `spirv-tools` and `glslang-tools`
+//! (`.ci/run` installs them). Without them these tests fail, saying so;
+//! `LIGHTC_SKIP_EXTERNAL_VALIDATORS=1` skips the external half explicitly.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use lightc::{Compiled, GlslVersion, Options, Shading, SpirvOptions, Stage};
+
+const SKIP_VAR: &str = "LIGHTC_SKIP_EXTERNAL_VALIDATORS";
+
+/// The GLSL versions checked: GL 3.3 core, GLES 3.0, and 4.5 core
+/// (which takes the explicit-binding path).
+const GLSL_VERSIONS: [GlslVersion; 3] =
+    [GlslVersion::Desktop(330), GlslVersion::Es(300), GlslVersion::Desktop(450)];
+
+/// Every spec, in each shading frequency, compiled.
+fn all_variants() -> Vec<(String, Compiled)> {
+    let mut out = Vec::new();
+    for path in lightc_tests::spec_paths() {
+        let scene = lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        for shading in [Shading::PerVertex, Shading::PerFragment] {
+            let scene = lightc::Scene { shading, ..scene.clone() };
+            let name = format!("{}-{shading:?}", path.file_stem().unwrap().to_string_lossy());
+            out.push((name, lightc::compile(&scene, &Options::default()).unwrap()));
+        }
+    }
+    out
+}
+
+fn scratch_dir() -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("lightc-validators-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Whether `tool` runs; panics with install advice when it does not,
+/// unless skipping was asked for.
+fn tool_available(tool: &str, package: &str) -> bool {
+    if Command::new(tool).arg("--version").output().is_ok() {
+        return true;
+    }
+    if std::env::var_os(SKIP_VAR).is_some() {
+        eprintln!("SKIPPED: {tool} not found and {SKIP_VAR} is set");
+        return false;
+    }
+    panic!("{tool} not found: install it with `apt-get install -y {package}`, or set {SKIP_VAR}=1 to skip");
+}
+
+fn run(tool: &str, args: &[&str], file: &Path, source: &str) -> Option<String> {
+    let out = Command::new(tool).args(args).arg(file).output().expect("tool runs");
+    if out.status.success() {
+        return None;
+    }
+    Some(format!(
+        "{tool} rejected {}:\n{}{}\n--- source ---\n{source}",
+        file.display(),
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    ))
+}
+
+#[test]
+fn wgsl_round_trips_through_naga() {
+    for (name, compiled) in all_variants() {
+        let wgsl = compiled.wgsl().unwrap();
+        let module = naga::front::wgsl::parse_str(&wgsl)
+            .unwrap_or_else(|e| panic!("{name}: naga cannot parse our WGSL: {}\n{wgsl}", e.emit_to_string(&wgsl)));
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{name}: naga rejects our WGSL: {e:?}\n{wgsl}"));
+    }
+}
+
+#[test]
+fn spirv_passes_spirv_val() {
+    if !tool_available("spirv-val", "spirv-tools") {
+        return;
+    }
+    let dir = scratch_dir();
+    let mut failures = Vec::new();
+    let mut checked = 0;
+    for (name, compiled) in all_variants() {
+        for flip_y in [false, true] {
+            let words = lightc::emit::spirv(compiled.lowered(), SpirvOptions { flip_y }).unwrap();
+            let file = dir.join(format!("{name}-{flip_y}.spv"));
+            std::fs::write(&file, words.iter().flat_map(|w| w.to_le_bytes()).collect::<Vec<u8>>()).unwrap();
+            let asm = lightc::emit::spirv_disassemble(&words).unwrap();
+            failures.extend(run("spirv-val", &["--target-env", "vulkan1.1"], &file, &asm));
+            checked += 1;
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n\n"));
+    eprintln!("spirv-val accepted {checked} modules");
+}
+
+#[test]
+fn glsl_passes_glslang() {
+    if !tool_available("glslangValidator", "glslang-tools") {
+        return;
+    }
+    let dir = scratch_dir();
+    let mut failures = Vec::new();
+    let mut checked = 0;
+    for (name, compiled) in all_variants() {
+        for version in GLSL_VERSIONS {
+            for stage in Stage::ALL {
+                let source = compiled.glsl(version, stage).unwrap();
+                let file = dir.join(format!("{name}-{version}.{}", stage.extension()));
+                std::fs::write(&file, &source).unwrap();
+                failures.extend(run("glslangValidator", &[], &file, &source));
+                checked += 1;
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n\n"));
+    eprintln!("glslangValidator accepted {checked} shaders");
+}
