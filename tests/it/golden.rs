@@ -17,15 +17,25 @@ fn every_spec_matches_its_golden_files() {
             .unwrap_or_else(|e| panic!("{} does not compile:\n{e}", path.display()));
         let outputs = [
             (format!("tests/out/ir/{name}.ir"), compiled.ir_text()),
-            (format!("tests/out/wgsl/{name}.wgsl"), compiled.wgsl().unwrap()),
-            (format!("tests/out/spvasm/{name}.spvasm"), compiled.spirv_asm().unwrap()),
+            (
+                format!("tests/out/wgsl/{name}.wgsl"),
+                compiled.wgsl().unwrap(),
+            ),
+            (
+                format!("tests/out/spvasm/{name}.spvasm"),
+                compiled.spirv_asm().unwrap(),
+            ),
             (
                 format!("tests/out/glsl/{name}.vert"),
-                compiled.glsl(GlslVersion::Desktop(330), Stage::Vertex).unwrap(),
+                compiled
+                    .glsl(GlslVersion::Desktop(330), Stage::Vertex)
+                    .unwrap(),
             ),
             (
                 format!("tests/out/glsl/{name}.frag"),
-                compiled.glsl(GlslVersion::Desktop(330), Stage::Fragment).unwrap(),
+                compiled
+                    .glsl(GlslVersion::Desktop(330), Stage::Fragment)
+                    .unwrap(),
             ),
         ];
         for (file, text) in outputs {

@@ -14,8 +14,11 @@ const SKIP_VAR: &str = "LIGHTC_SKIP_EXTERNAL_VALIDATORS";
 
 /// The GLSL versions checked: GL 3.3 core, GLES 3.0, and 4.5 core
 /// (which takes the explicit-binding path).
-const GLSL_VERSIONS: [GlslVersion; 3] =
-    [GlslVersion::Desktop(330), GlslVersion::Es(300), GlslVersion::Desktop(450)];
+const GLSL_VERSIONS: [GlslVersion; 3] = [
+    GlslVersion::Desktop(330),
+    GlslVersion::Es(300),
+    GlslVersion::Desktop(450),
+];
 
 /// Every spec, in each shading frequency, compiled.
 fn all_variants() -> Vec<(String, Compiled)> {
@@ -23,8 +26,14 @@ fn all_variants() -> Vec<(String, Compiled)> {
     for path in lightc_tests::spec_paths() {
         let scene = lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
         for shading in [Shading::PerVertex, Shading::PerFragment] {
-            let scene = lightc::Scene { shading, ..scene.clone() };
-            let name = format!("{}-{shading:?}", path.file_stem().unwrap().to_string_lossy());
+            let scene = lightc::Scene {
+                shading,
+                ..scene.clone()
+            };
+            let name = format!(
+                "{}-{shading:?}",
+                path.file_stem().unwrap().to_string_lossy()
+            );
             out.push((name, lightc::compile(&scene, &Options::default()).unwrap()));
         }
     }
@@ -47,11 +56,17 @@ fn tool_available(tool: &str, package: &str) -> bool {
         eprintln!("SKIPPED: {tool} not found and {SKIP_VAR} is set");
         return false;
     }
-    panic!("{tool} not found: install it with `apt-get install -y {package}`, or set {SKIP_VAR}=1 to skip");
+    panic!(
+        "{tool} not found: install it with `apt-get install -y {package}`, or set {SKIP_VAR}=1 to skip"
+    );
 }
 
 fn run(tool: &str, args: &[&str], file: &Path, source: &str) -> Option<String> {
-    let out = Command::new(tool).args(args).arg(file).output().expect("tool runs");
+    let out = Command::new(tool)
+        .args(args)
+        .arg(file)
+        .output()
+        .expect("tool runs");
     if out.status.success() {
         return None;
     }
@@ -67,11 +82,18 @@ fn run(tool: &str, args: &[&str], file: &Path, source: &str) -> Option<String> {
 fn wgsl_round_trips_through_naga() {
     for (name, compiled) in all_variants() {
         let wgsl = compiled.wgsl().unwrap();
-        let module = naga::front::wgsl::parse_str(&wgsl)
-            .unwrap_or_else(|e| panic!("{name}: naga cannot parse our WGSL: {}\n{wgsl}", e.emit_to_string(&wgsl)));
-        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
-            .validate(&module)
-            .unwrap_or_else(|e| panic!("{name}: naga rejects our WGSL: {e:?}\n{wgsl}"));
+        let module = naga::front::wgsl::parse_str(&wgsl).unwrap_or_else(|e| {
+            panic!(
+                "{name}: naga cannot parse our WGSL: {}\n{wgsl}",
+                e.emit_to_string(&wgsl)
+            )
+        });
+        naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::empty(),
+        )
+        .validate(&module)
+        .unwrap_or_else(|e| panic!("{name}: naga rejects our WGSL: {e:?}\n{wgsl}"));
     }
 }
 
@@ -87,9 +109,21 @@ fn spirv_passes_spirv_val() {
         for flip_y in [false, true] {
             let words = lightc::emit::spirv(compiled.lowered(), SpirvOptions { flip_y }).unwrap();
             let file = dir.join(format!("{name}-{flip_y}.spv"));
-            std::fs::write(&file, words.iter().flat_map(|w| w.to_le_bytes()).collect::<Vec<u8>>()).unwrap();
+            std::fs::write(
+                &file,
+                words
+                    .iter()
+                    .flat_map(|w| w.to_le_bytes())
+                    .collect::<Vec<u8>>(),
+            )
+            .unwrap();
             let asm = lightc::emit::spirv_disassemble(&words).unwrap();
-            failures.extend(run("spirv-val", &["--target-env", "vulkan1.1"], &file, &asm));
+            failures.extend(run(
+                "spirv-val",
+                &["--target-env", "vulkan1.1"],
+                &file,
+                &asm,
+            ));
             checked += 1;
         }
     }

@@ -1,11 +1,19 @@
 //! The scene spec: the RON format users write, resolved to OpenGL's initial values.
 //!
 //! [`Scene`] is the checked, fully defaulted form every later stage reads. It is
-//! produced only by [`parse`] (from text) or [`load`] (from a file), which run
-//! [`check`] so that every `Scene` obeys the invariants listed on [`check`].
+//! produced only by [`parse`](fn@parse) (from text) or [`load`] (from a file), which run
+//! [`check`](fn@check) so that every `Scene` obeys the invariants listed on [`check`](fn@check).
 
+mod check;
+mod error;
+mod locate;
+mod parse;
 mod raw;
+mod schema;
 
+pub use check::check;
+pub use error::{SpecError, SpecErrorKind};
+pub use parse::{load, parse};
 pub use raw::{RawLight, RawMaterial, RawScene};
 
 /// How often the lighting equation is evaluated.
@@ -86,7 +94,11 @@ pub struct Light {
 impl Light {
     /// GL's initial state for light number `index`: light 0 alone is white.
     pub fn gl_default(index: usize) -> Light {
-        let white = if index == 0 { [1.0; 4] } else { [0.0, 0.0, 0.0, 1.0] };
+        let white = if index == 0 {
+            [1.0; 4]
+        } else {
+            [0.0, 0.0, 0.0, 1.0]
+        };
         Light {
             position: [0.0, 0.0, 1.0, 0.0],
             ambient: [0.0, 0.0, 0.0, 1.0],
@@ -109,6 +121,15 @@ impl Light {
     /// Whether this light is a spotlight (`spot_cutoff != 180`).
     pub fn is_spot(&self) -> bool {
         self.spot_cutoff != 180.0
+    }
+
+    /// `cos(spot_cutoff)`, exact at the angles whose cosine is exact.
+    ///
+    /// `f64::cos(90°)` is 6.1e-17, not 0, which would move the edge of a
+    /// 90° spot off the plane it belongs on; 0°, 60° and 90° are therefore
+    /// returned exactly (1, 0.5 and 0).
+    pub fn cos_cutoff(&self) -> f64 {
+        cos_degrees(self.spot_cutoff)
     }
 }
 
@@ -177,5 +198,16 @@ impl Scene {
     /// The material lighting back faces: `back`, or `front` when there is none.
     pub fn back_material(&self) -> &Material {
         self.back.as_ref().unwrap_or(&self.front)
+    }
+}
+
+/// `cos(degrees)`, exact at 0°, 60°, 90° and 180°.
+pub fn cos_degrees(degrees: f64) -> f64 {
+    match degrees {
+        0.0 => 1.0,
+        60.0 => 0.5,
+        90.0 => 0.0,
+        180.0 => -1.0,
+        _ => degrees.to_radians().cos(),
     }
 }

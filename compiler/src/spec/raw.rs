@@ -1,4 +1,7 @@
 //! The spec exactly as written: every field optional, before defaults are applied.
+//!
+//! The serde names are the ones a spec may write before `(`: `Scene(...)`,
+//! `Material(...)` and `Light(...)`. Writing no name at all is also accepted.
 
 use serde::Deserialize;
 
@@ -6,42 +9,68 @@ use serde::Deserialize;
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(rename = "Scene", deny_unknown_fields)]
 pub struct RawScene {
+    /// `PerVertex` or `PerFragment`.
     pub shading: Option<super::Shading>,
+    /// `BlinnPhong`, `Phong` or `Lambert`.
     pub model: Option<super::Model>,
+    /// `GL_LIGHT_MODEL_LOCAL_VIEWER`.
     pub local_viewer: Option<bool>,
+    /// `GL_LIGHT_MODEL_TWO_SIDE`.
     pub two_side: Option<bool>,
+    /// `GL_SEPARATE_SPECULAR_COLOR`.
     pub separate_specular: Option<bool>,
+    /// `GL_LIGHT_MODEL_AMBIENT`.
     pub scene_ambient: Option<[f64; 4]>,
+    /// `GL_NORMALIZE`.
     pub normalize: Option<bool>,
+    /// The default model-view matrix, column-major.
     pub model_view: Option<[[f64; 4]; 4]>,
+    /// The front material.
     pub front: Option<RawMaterial>,
+    /// The back material.
     pub back: Option<RawMaterial>,
+    /// The lights.
     pub lights: Option<Vec<RawLight>>,
 }
 
 /// A material as written.
 #[derive(Clone, Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "Material", deny_unknown_fields)]
 pub struct RawMaterial {
+    /// `GL_AMBIENT`.
     pub ambient: Option<[f64; 4]>,
+    /// `GL_DIFFUSE`.
     pub diffuse: Option<[f64; 4]>,
+    /// `GL_SPECULAR`.
     pub specular: Option<[f64; 4]>,
+    /// `GL_EMISSION`.
     pub emission: Option<[f64; 4]>,
+    /// `GL_SHININESS`.
     pub shininess: Option<f64>,
 }
 
 /// A light as written.
 #[derive(Clone, Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "Light", deny_unknown_fields)]
 pub struct RawLight {
+    /// `GL_POSITION`.
     pub position: Option<[f64; 4]>,
+    /// `GL_AMBIENT`.
     pub ambient: Option<[f64; 4]>,
+    /// `GL_DIFFUSE`.
     pub diffuse: Option<[f64; 4]>,
+    /// `GL_SPECULAR`.
     pub specular: Option<[f64; 4]>,
+    /// `GL_SPOT_DIRECTION`.
     pub spot_direction: Option<[f64; 3]>,
+    /// `GL_SPOT_EXPONENT`.
     pub spot_exponent: Option<f64>,
+    /// `GL_SPOT_CUTOFF`.
     pub spot_cutoff: Option<f64>,
+    /// `GL_CONSTANT_ATTENUATION`.
     pub constant_attenuation: Option<f64>,
+    /// `GL_LINEAR_ATTENUATION`.
     pub linear_attenuation: Option<f64>,
+    /// `GL_QUADRATIC_ATTENUATION`.
     pub quadratic_attenuation: Option<f64>,
 }

@@ -1,0 +1,378 @@
+//! The value checks every [`Scene`] passes: OpenGL's `GL_INVALID_VALUE` rules and ours.
+
+use std::ops::Range;
+
+use super::error::{SpecError, SpecErrorKind as Kind};
+use super::locate::Locations;
+use super::schema::Range as Allowed;
+use super::{MAX_LIGHTS, Scene};
+
+/// The text a scene was parsed from, so that errors can point into it.
+pub(crate) struct Source<'a> {
+    pub text: &'a str,
+    pub locations: &'a Locations,
+    pub file: &'a str,
+}
+
+/// Checks the invariants that every [`Scene`] obeys, and reports the first one broken.
+///
+/// [`parse`](fn@super::parse) and [`load`](super::load) run this, so a scene from
+/// a file has already passed. It is public for scenes built in code; their
+/// errors have no location and name the file `<scene>`.
+///
+/// The checks, in the order they run:
+///
+/// 1. At most [`MAX_LIGHTS`] lights. The error points at the first one too many.
+/// 2. Every number, field by field in declaration order, is
+///    - finite: no infinity and no NaN (ron reads `inf`, `-inf` and `NaN`,
+///      and a literal too large for `f64`, such as `1e400`, reads as infinity);
+///    - representable as `f32`, since the shaders compute in `f32`: rounded to
+///      the nearest `f32` it stays finite, so `3.4028235e38` (the shortest
+///      decimal for `f32::MAX`, a little above it) is accepted and `3.5e38` is not;
+///    - in range, as `glLightfv` and `glMaterialfv` require (`GL_INVALID_VALUE`):
+///      `shininess` and `spot_exponent` in [0, 128], `spot_cutoff` in [0, 90]
+///      or exactly 180, and each attenuation 0 or more.
+///
+/// These are ours, not OpenGL's, and keep the shaders free of infinities and NaNs:
+///
+/// 3. `model_view` is affine: its last row, element `[3]` of each column, is
+///    (0, 0, 0, 1). The generated shaders treat it as an affine transform.
+/// 4. The upper 3×3 of `model_view`, rounded to `f32`, is invertible, and its
+///    inverse transpose, which carries normals, is finite in `f32`. The error
+///    gives the determinant.
+/// 5. A spotlight (`spot_cutoff != 180`) has a `spot_direction` that the shaders
+///    can normalise: some component non-zero in `f32`.
+/// 6. A directional light (`position.w == 0`) has an `xyz` that the shaders can
+///    normalise, on the same terms.
+pub fn check(scene: &Scene) -> Result<(), SpecError> {
+    check_source(scene, None)
+}
+
+/// [`check`], with errors located in `source` when it is given.
+pub(crate) fn check_source(scene: &Scene, source: Option<&Source<'_>>) -> Result<(), SpecError> {
+    let checker = Checker { source };
+
+    if scene.lights.len() > MAX_LIGHTS {
+        let field = format!("lights[{MAX_LIGHTS}]");
+        return Err(checker.error(
+            Kind::TooManyLights,
+            &field,
+            &field,
+            format!(
+                "too many lights: {}, at most {MAX_LIGHTS}",
+                scene.lights.len()
+            ),
+            format!("at most {MAX_LIGHTS} lights (MAX_LIGHTS)"),
+        ));
+    }
+
+    checker.vector("scene_ambient", &scene.scene_ambient)?;
+    for (column, values) in scene.model_view.iter().enumerate() {
+        checker.vector(&format!("model_view[{column}]"), values)?;
+    }
+    for (name, material) in [("front", Some(&scene.front)), ("back", scene.back.as_ref())] {
+        let Some(material) = material else { continue };
+        checker.vector(&format!("{name}.ambient"), &material.ambient)?;
+        checker.vector(&format!("{name}.diffuse"), &material.diffuse)?;
+        checker.vector(&format!("{name}.specular"), &material.specular)?;
+        checker.vector(&format!("{name}.emission"), &material.emission)?;
+        checker.number(
+            &format!("{name}.shininess"),
+            material.shininess,
+            Allowed::Exponent,
+        )?;
+    }
+    for (index, light) in scene.lights.iter().enumerate() {
+        let name = format!("lights[{index}]");
+        checker.vector(&format!("{name}.position"), &light.position)?;
+        checker.vector(&format!("{name}.ambient"), &light.ambient)?;
+        checker.vector(&format!("{name}.diffuse"), &light.diffuse)?;
+        checker.vector(&format!("{name}.specular"), &light.specular)?;
+        checker.vector(&format!("{name}.spot_direction"), &light.spot_direction)?;
+        checker.number(
+            &format!("{name}.spot_exponent"),
+            light.spot_exponent,
+            Allowed::Exponent,
+        )?;
+        checker.number(
+            &format!("{name}.spot_cutoff"),
+            light.spot_cutoff,
+            Allowed::Cutoff,
+        )?;
+        for (field, value) in [
+            ("constant_attenuation", light.constant_attenuation),
+            ("linear_attenuation", light.linear_attenuation),
+            ("quadratic_attenuation", light.quadratic_attenuation),
+        ] {
+            checker.number(&format!("{name}.{field}"), value, Allowed::NonNegative)?;
+        }
+    }
+
+    checker.model_view(&scene.model_view)?;
+
+    for (index, light) in scene.lights.iter().enumerate() {
+        if light.is_spot() && !normalisable(&light.spot_direction) {
+            let field = format!("lights[{index}].spot_direction");
+            return Err(checker.error(
+                Kind::ZeroSpotDirection,
+                &field,
+                &field,
+                format!(
+                    "lights[{index}] is a spotlight (spot_cutoff {}), but its spot_direction {} cannot be normalised",
+                    number(light.spot_cutoff),
+                    tuple(&light.spot_direction),
+                ),
+                "a non-zero spot_direction when spot_cutoff is not 180",
+            ));
+        }
+        if light.is_directional() && !normalisable(&light.position[..3]) {
+            let field = format!("lights[{index}].position");
+            return Err(checker.error(
+                Kind::ZeroDirection,
+                &field,
+                &field,
+                format!(
+                    "lights[{index}] is a directional light (w = 0), but its direction {} cannot be normalised",
+                    tuple(&light.position[..3])
+                ),
+                "a non-zero x, y, z when w is 0",
+            ));
+        }
+    }
+    Ok(())
+}
+
+struct Checker<'a> {
+    source: Option<&'a Source<'a>>,
+}
+
+impl Checker<'_> {
+    /// An error in `field`, pointing at the value at `at` (or the nearest enclosing value written).
+    fn error(
+        &self,
+        kind: Kind,
+        field: &str,
+        at: &str,
+        message: String,
+        allowed: impl Into<String>,
+    ) -> SpecError {
+        let Some(source) = self.source else {
+            return SpecError::new(kind, "<scene>", message)
+                .in_field(Some(field))
+                .allowing(allowed);
+        };
+        let error = SpecError::new(kind, source.file, message)
+            .in_field(Some(field))
+            .allowing(allowed);
+        match self.span(at) {
+            Some(span) => error.at(source.text, span),
+            None => error,
+        }
+    }
+
+    fn span(&self, path: &str) -> Option<Range<usize>> {
+        let source = self.source?;
+        let mut path = path;
+        loop {
+            if let Some(span) = source.locations.span_of(path) {
+                return Some(span);
+            }
+            path = super::schema::parent(path).filter(|parent| !parent.is_empty())?;
+        }
+    }
+
+    /// The number as written, when it was.
+    fn written(&self, path: &str) -> Option<&str> {
+        let source = self.source?;
+        let span = source.locations.span_of(path)?;
+        source.text.get(span)
+    }
+
+    fn vector(&self, path: &str, values: &[f64]) -> Result<(), SpecError> {
+        for (index, &value) in values.iter().enumerate() {
+            self.number(&format!("{path}[{index}]"), value, Allowed::Any)?;
+        }
+        Ok(())
+    }
+
+    fn number(&self, path: &str, value: f64, allowed: Allowed) -> Result<(), SpecError> {
+        if !value.is_finite() {
+            // A literal such as `1e400` overflows `f64` and reads as infinity.
+            let written = self
+                .written(path)
+                .filter(|text| !text.contains("inf") && !text.contains("NaN"));
+            return Err(match written {
+                Some(written) => self.error(
+                    Kind::NotF32,
+                    path,
+                    path,
+                    format!("{path} is {written}, not representable as f32"),
+                    f32_allowed(),
+                ),
+                None => self.error(
+                    Kind::NotFinite,
+                    path,
+                    path,
+                    format!("{path} is {}, not a finite number", number(value)),
+                    "a finite number",
+                ),
+            });
+        }
+        // Rounding to the nearest f32, as the shaders' uniforms do, must stay finite.
+        if !(value as f32).is_finite() {
+            return Err(self.error(
+                Kind::NotF32,
+                path,
+                path,
+                format!("{path} is {}, not representable as f32", number(value)),
+                f32_allowed(),
+            ));
+        }
+        if !allowed.contains(value) {
+            return Err(self.error(
+                Kind::OutOfRange,
+                path,
+                path,
+                format!("{path} is {}, out of range", number(value)),
+                allowed.allowed(),
+            ));
+        }
+        Ok(())
+    }
+
+    fn model_view(&self, m: &[[f64; 4]; 4]) -> Result<(), SpecError> {
+        let last_row = [m[0][3], m[1][3], m[2][3], m[3][3]];
+        if let Some(column) = (0..4).find(|&c| last_row[c] != if c == 3 { 1.0 } else { 0.0 }) {
+            return Err(self.error(
+                Kind::NotAffine,
+                "model_view",
+                &format!("model_view[{column}][3]"),
+                format!(
+                    "model_view is not affine: its last row is {}",
+                    tuple(&last_row)
+                ),
+                "a last row (element [3] of each column) of exactly (0, 0, 0, 1)",
+            ));
+        }
+        // The shaders see the matrix rounded to f32, where a tiny entry may become 0.
+        let rounded = m.map(|column| column.map(|x| f64::from(x as f32)));
+        let (determinant, inverse) = inverse3(&rounded);
+        let fits = determinant != 0.0 && inverse.iter().flatten().all(|&x| (x as f32).is_finite());
+        if !fits {
+            let message = if determinant == 0.0 {
+                "model_view's upper 3x3 is singular (determinant 0)".to_owned()
+            } else {
+                format!(
+                    "model_view's upper 3x3 is too close to singular (determinant {}): its inverse transpose does not fit in f32",
+                    number(significant(determinant))
+                )
+            };
+            return Err(self.error(
+                Kind::Singular,
+                "model_view",
+                "model_view",
+                message,
+                "an invertible upper 3x3, whose inverse transpose carries the normals",
+            ));
+        }
+        Ok(())
+    }
+}
+
+fn f32_allowed() -> String {
+    format!(
+        "a magnitude that rounds to at most f32::MAX, {:e}",
+        f32::MAX
+    )
+}
+
+/// The determinant of the upper 3×3 of column-major `m`, and its inverse (column-major).
+fn inverse3(m: &[[f64; 4]; 4]) -> (f64, [[f64; 3]; 3]) {
+    // a[row][column]
+    let a = |row: usize, column: usize| m[column][row];
+    let cofactor = |row: usize, column: usize| {
+        let (r0, r1) = ((row + 1) % 3, (row + 2) % 3);
+        let (c0, c1) = ((column + 1) % 3, (column + 2) % 3);
+        a(r0, c0) * a(r1, c1) - a(r0, c1) * a(r1, c0)
+    };
+    let determinant = (0..3)
+        .map(|column| a(0, column) * cofactor(0, column))
+        .sum::<f64>();
+    let mut inverse = [[0.0; 3]; 3];
+    // The inverse is the transposed cofactor matrix over the determinant, so the
+    // cofactor at (row, column) is the inverse's entry at (column, row): stored
+    // column-major, that is inverse[row][column].
+    for (row, inverse_column) in inverse.iter_mut().enumerate() {
+        for (column, value) in inverse_column.iter_mut().enumerate() {
+            *value = cofactor(row, column) / determinant;
+        }
+    }
+    (determinant, inverse)
+}
+
+/// Whether `v` has a direction: some component is non-zero in `f32`.
+///
+/// The shaders normalise by first dividing by the largest component
+/// (`docs/spec-format.md`, "Numerical guards"), so any vector with a
+/// non-zero f32 component normalises accurately, however long or short.
+fn normalisable(v: &[f64]) -> bool {
+    v.iter().any(|&x| x as f32 != 0.0)
+}
+
+/// A number as a person would write it: `95`, `0.5`, `1e-40`, `NaN`.
+pub(crate) fn number(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-4..1e16).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// `x` to 7 significant digits, about an f32's precision, for reading rather than round-tripping.
+fn significant(x: f64) -> f64 {
+    format!("{x:.6e}").parse().unwrap_or(x)
+}
+
+fn tuple(values: &[f64]) -> String {
+    let parts: Vec<String> = values.iter().map(|&x| number(x)).collect();
+    format!("({})", parts.join(", "))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inverse_of_a_scale() {
+        let mut m = super::super::IDENTITY;
+        m[0][0] = 2.0;
+        m[1][1] = 4.0;
+        m[2][0] = 1.0; // z's column has an x component: a shear.
+        let (determinant, inverse) = inverse3(&m);
+        assert_eq!(determinant, 8.0);
+        // A · A⁻¹ = I, with both stored column-major.
+        for (row, column) in (0..3).flat_map(|row| (0..3).map(move |column| (row, column))) {
+            let product: f64 = (0..3).map(|k| m[k][row] * inverse[column][k]).sum();
+            assert_eq!(
+                product,
+                if row == column { 1.0 } else { 0.0 },
+                "({row}, {column})"
+            );
+        }
+    }
+
+    #[test]
+    fn numbers() {
+        assert_eq!(number(95.0), "95");
+        assert_eq!(number(-0.5), "-0.5");
+        assert_eq!(number(1e-40), "1e-40");
+        assert_eq!(number(1e39), "1e39");
+        assert_eq!(number(f64::NAN), "NaN");
+        assert_eq!(number(f64::NEG_INFINITY), "-inf");
+    }
+
+    #[test]
+    fn defaults_pass() {
+        assert!(check(&Scene::default()).is_ok());
+    }
+}

@@ -1,0 +1,536 @@
+//! Reading a spec: bytes → UTF-8 → ron → [`RawScene`] → OpenGL's defaults → [`Scene`] → [`check`](fn@super::check).
+
+use std::ops::Range;
+use std::path::Path;
+
+use ron::error::{Error as RonError, SpannedError};
+
+use super::check::{self, Source};
+use super::error::{SpecError, SpecErrorKind as Kind};
+use super::locate::{self, Locations, TokenKind};
+use super::raw::{RawLight, RawMaterial, RawScene};
+use super::schema::{self, Shape};
+use super::{Light, Material, Scene};
+
+/// Parses, resolves and checks a spec from its bytes.
+///
+/// `file_name` is only used in diagnostics. Fields that are left out take
+/// OpenGL's initial values ([`Material::default`], [`Light::gl_default`],
+/// [`Scene::default`]); a field written as `None` counts as left out. Leaving
+/// out `lights` gives GL's one white light, while `lights: []` gives none.
+///
+/// A UTF-8 byte order mark at the start is skipped. The text is read with
+/// ron's `IMPLICIT_SOME`, so fields are written bare, and `back` takes
+/// `None`, `Some((...))` or a bare `(...)`. Struct names are optional, but
+/// when given they must be right: `Scene(...)`, `Material(...)`, `Light(...)`.
+pub fn parse(source: &[u8], file_name: &str) -> Result<Scene, SpecError> {
+    let text = match std::str::from_utf8(source) {
+        Ok(text) => text,
+        Err(err) => return Err(not_utf8(source, &err, file_name)),
+    };
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let locations = Locations::scan(text);
+    if locations.tokens.is_empty() && locations.unclosed_comment.is_none() {
+        return Err(SpecError::new(
+            Kind::Empty,
+            file_name,
+            "the spec is empty: it holds nothing but whitespace and comments",
+        )
+        .allowing("a scene; the smallest valid spec is `Scene()`"));
+    }
+    let options =
+        ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
+    let raw: RawScene = options
+        .from_str(text)
+        .map_err(|err| from_ron(&err, text, &locations, file_name))?;
+    let scene = resolve(raw);
+    check::check_source(
+        &scene,
+        Some(&Source {
+            text,
+            locations: &locations,
+            file: file_name,
+        }),
+    )?;
+    Ok(scene)
+}
+
+/// Reads the file at `path` and [`parse`]s it, naming it as `path` is displayed.
+pub fn load(path: &Path) -> Result<Scene, SpecError> {
+    let file_name = path.display().to_string();
+    match std::fs::read(path) {
+        Ok(bytes) => parse(&bytes, &file_name),
+        Err(err) => Err(SpecError::new(
+            Kind::Io,
+            &file_name,
+            format!("cannot read {file_name}: {err}"),
+        )
+        .with_source(err)),
+    }
+}
+
+/// Applies OpenGL's initial values to every field that was left out.
+fn resolve(raw: RawScene) -> Scene {
+    let defaults = Scene::default();
+    Scene {
+        shading: raw.shading.unwrap_or(defaults.shading),
+        model: raw.model.unwrap_or(defaults.model),
+        local_viewer: raw.local_viewer.unwrap_or(defaults.local_viewer),
+        two_side: raw.two_side.unwrap_or(defaults.two_side),
+        separate_specular: raw.separate_specular.unwrap_or(defaults.separate_specular),
+        scene_ambient: raw.scene_ambient.unwrap_or(defaults.scene_ambient),
+        normalize: raw.normalize.unwrap_or(defaults.normalize),
+        model_view: raw.model_view.unwrap_or(defaults.model_view),
+        front: raw.front.map_or_else(Material::default, material),
+        back: raw.back.map(material),
+        lights: match raw.lights {
+            Some(lights) => lights
+                .into_iter()
+                .enumerate()
+                .map(|(index, raw)| light(index, raw))
+                .collect(),
+            None => defaults.lights,
+        },
+    }
+}
+
+fn material(raw: RawMaterial) -> Material {
+    let defaults = Material::default();
+    Material {
+        ambient: raw.ambient.unwrap_or(defaults.ambient),
+        diffuse: raw.diffuse.unwrap_or(defaults.diffuse),
+        specular: raw.specular.unwrap_or(defaults.specular),
+        emission: raw.emission.unwrap_or(defaults.emission),
+        shininess: raw.shininess.unwrap_or(defaults.shininess),
+    }
+}
+
+fn light(index: usize, raw: RawLight) -> Light {
+    let defaults = Light::gl_default(index);
+    Light {
+        position: raw.position.unwrap_or(defaults.position),
+        ambient: raw.ambient.unwrap_or(defaults.ambient),
+        diffuse: raw.diffuse.unwrap_or(defaults.diffuse),
+        specular: raw.specular.unwrap_or(defaults.specular),
+        spot_direction: raw.spot_direction.unwrap_or(defaults.spot_direction),
+        spot_exponent: raw.spot_exponent.unwrap_or(defaults.spot_exponent),
+        spot_cutoff: raw.spot_cutoff.unwrap_or(defaults.spot_cutoff),
+        constant_attenuation: raw
+            .constant_attenuation
+            .unwrap_or(defaults.constant_attenuation),
+        linear_attenuation: raw
+            .linear_attenuation
+            .unwrap_or(defaults.linear_attenuation),
+        quadratic_attenuation: raw
+            .quadratic_attenuation
+            .unwrap_or(defaults.quadratic_attenuation),
+    }
+}
+
+/// Reports the first byte that is not UTF-8, at its line and column.
+fn not_utf8(source: &[u8], err: &std::str::Utf8Error, file_name: &str) -> SpecError {
+    let valid = err.valid_up_to();
+    // The lossy text equals the source up to `valid`, then has one U+FFFD (3 bytes).
+    let lossy = String::from_utf8_lossy(source);
+    let locations = Locations::scan(&lossy);
+    let bad = source.get(valid).copied().unwrap_or(0);
+    let message = match err.error_len() {
+        Some(_) => format!("the file is not valid UTF-8: byte 0x{bad:02X} does not belong here"),
+        None => {
+            format!("the file is not valid UTF-8: it ends inside a character (byte 0x{bad:02X})")
+        }
+    };
+    SpecError::new(Kind::NotUtf8, file_name, message)
+        .at(&lossy, valid..valid + '\u{fffd}'.len_utf8())
+        .in_field(known(locations.path_at(valid)))
+        .allowing("UTF-8 text")
+}
+
+/// Codes where the text ending early is the likely cause, when ron stops at the end.
+fn ends_early(code: &RonError) -> bool {
+    !matches!(
+        code,
+        RonError::ExpectedStringEnd
+            | RonError::UnclosedBlockComment
+            | RonError::UnclosedLineComment
+            | RonError::InvalidEscape(_)
+            | RonError::NoSuchStructField { .. }
+            | RonError::NoSuchEnumVariant { .. }
+            | RonError::DuplicateStructField { .. }
+            | RonError::ExpectedDifferentStructName { .. }
+    )
+}
+
+/// Turns one of ron's errors into a diagnostic with a field path and what is allowed.
+fn from_ron(err: &SpannedError, text: &str, locations: &Locations, file_name: &str) -> SpecError {
+    let start = locate::offset_of(text, err.span.start.line, err.span.start.col);
+    let end = locate::offset_of(text, err.span.end.line, err.span.end.col).max(start);
+
+    if locations.only_trivia_after(end) && ends_early(&err.code) {
+        if let Some(&open) = locations.unclosed.last() {
+            let bracket = text.get(open..open + 1).unwrap_or("(");
+            let close = match bracket {
+                "[" => "]",
+                "{" => "}",
+                _ => ")",
+            };
+            return SpecError::new(
+                Kind::Syntax,
+                file_name,
+                format!("unclosed `{bracket}`: the file ends before its `{close}`"),
+            )
+            .at(text, open..open + 1)
+            .in_field(known(locations.path_at(open)))
+            .allowing(format!("a `{close}` to close it"));
+        }
+    }
+
+    // ron's span often starts in the whitespace before the culprit: move to the next token.
+    let token_index = locations.token_index_from(start);
+    let token = locations.tokens.get(token_index);
+    let culprit: Range<usize> = token.map_or(text.len()..text.len(), |token| token.span.clone());
+    let path = locations.path_at(culprit.start).map(str::to_owned);
+    let shape = schema::shape_of(path.as_deref().unwrap_or(""));
+    // The innermost enclosing field that the scene really has.
+    let field = known(path.as_deref());
+    let found = describe(text, locations, token_index);
+    let syntax = |message: String| {
+        SpecError::new(Kind::Syntax, file_name, message)
+            .at(text, culprit.clone())
+            .in_field(field.clone())
+    };
+    // Where a value of the wrong type is reported: the whole value when it starts here.
+    let value_span = |path: Option<&str>| {
+        path.and_then(|path| locations.span_of(path))
+            .filter(|span| span.start == culprit.start)
+            .unwrap_or_else(|| culprit.clone())
+    };
+    let wrong_type = |shape: Shape| {
+        let subject = path
+            .as_deref()
+            .map_or_else(|| "the spec".to_owned(), str::to_owned);
+        let message = match shape {
+            Shape::Scene => format!("expected `Scene(...)`, found {found}"),
+            _ => format!("{subject} must be {}, found {found}", shape.noun()),
+        };
+        SpecError::new(Kind::WrongType, file_name, message)
+            .at(text, value_span(path.as_deref()))
+            .in_field(field.clone())
+            .allowing(shape.allowed())
+    };
+
+    let mismatch = token
+        .filter(|token| matches!(token.kind, TokenKind::Close(_)))
+        .and_then(|token| {
+            locations
+                .mismatched
+                .iter()
+                .find(|(close, _)| *close == token.span.start)
+        });
+    if let Some(&(close, open)) = mismatch.filter(|_| ends_early(&err.code)) {
+        let (line, column) = locate::line_column(text, open);
+        let bracket = text.get(open..open + 1).unwrap_or("(");
+        let expected = match bracket {
+            "[" => "]",
+            "{" => "}",
+            _ => ")",
+        };
+        let found = text.get(close..close + 1).unwrap_or(")");
+        return SpecError::new(
+            Kind::Syntax,
+            file_name,
+            format!("mismatched `{found}`: the `{bracket}` at {line}:{column} is still open"),
+        )
+        .at(text, close..close + 1)
+        .in_field(known(locations.path_at(open)))
+        .allowing(format!("a `{expected}` to close the `{bracket}` first"));
+    }
+
+    match &err.code {
+        RonError::ExpectedDifferentStructName { found, .. } if found == "None" => {
+            let subject = path.as_deref().unwrap_or("this field").to_owned();
+            SpecError::new(Kind::WrongType, file_name, format!("{subject} is `Some(None)`; write `None` without `Some`"))
+                .at(text, culprit.clone())
+                .in_field(field.clone())
+                .allowing(shape.map_or_else(|| "`None`".to_owned(), Shape::allowed))
+        }
+        RonError::ExpectedDifferentStructName { expected, found } => SpecError::new(
+            Kind::WrongStructName,
+            file_name,
+            format!("wrong struct name `{found}`, expected `{expected}`"),
+        )
+        .at(text, culprit.clone())
+        .in_field(field.clone())
+        .allowing(format!("`{expected}(...)`, or `(...)` with no name")),
+        RonError::NoSuchStructField { expected, found, .. } => {
+            // The scanner knows the name is a field only once it has seen the `:` after it.
+            let written = path.as_deref().unwrap_or("");
+            let unknown = if written == found.as_str() || written.ends_with(&format!(".{found}")) {
+                written.to_owned()
+            } else {
+                join(field.as_deref().unwrap_or(""), found)
+            };
+            let owner = schema::parent(&unknown).unwrap_or("");
+            let owner = if owner.is_empty() { "the scene".to_owned() } else { owner.to_owned() };
+            SpecError::new(Kind::UnknownField, file_name, format!("unknown field `{found}` in {owner}"))
+                .at(text, culprit.clone())
+                .in_field(Some(unknown))
+                .allowing(one_of(expected))
+        }
+        RonError::ExpectedComma
+            if shape.is_some()
+                && token.is_some_and(|token| token.kind == TokenKind::Number && token.span.start < start) =>
+        {
+            // ron stopped inside a number it could not read as a float, such as `0x10`.
+            let shape = shape.unwrap_or(Shape::Scene);
+            let subject = path.as_deref().unwrap_or("the value");
+            SpecError::new(
+                Kind::WrongType,
+                file_name,
+                format!("{subject} must be {}, found {found}, which is not a decimal number", shape.noun()),
+            )
+            .at(text, culprit.clone())
+            .in_field(field.clone())
+            .allowing(shape.allowed())
+        }
+        RonError::ExpectedComma
+            if shape.is_some()
+                && token.is_some_and(|token| token.kind == TokenKind::Open(b')'))
+                && token_index
+                    .checked_sub(1)
+                    .and_then(|index| locations.tokens.get(index))
+                    .is_some_and(|before| {
+                        before.kind == TokenKind::Ident && Some(before.span.end) == token.map(|token| token.span.start)
+                    }) =>
+        {
+            // `PerVertex(1)`: a name with parentheses where a plain value goes.
+            let shape = shape.unwrap_or(Shape::Scene);
+            let subject = path.as_deref().unwrap_or("the value");
+            let before = &locations.tokens[token_index - 1];
+            let found = describe(text, locations, token_index - 1);
+            SpecError::new(Kind::WrongType, file_name, format!("{subject} must be {}, found {found}", shape.noun()))
+                .at(text, before.span.start..culprit.end)
+                .in_field(field.clone())
+                .allowing(shape.allowed())
+        }
+        RonError::NoSuchEnumVariant { expected, found, .. } => {
+            let noun = shape.map_or("a variant", Shape::noun);
+            SpecError::new(Kind::UnknownVariant, file_name, format!("`{found}` is not {noun}"))
+                .at(text, culprit.clone())
+                .in_field(field.clone())
+                .allowing(one_of(expected))
+        }
+        RonError::DuplicateStructField { field: name, .. } => {
+            SpecError::new(Kind::DuplicateField, file_name, format!("field `{name}` is given twice"))
+                .at(text, culprit.clone())
+                .in_field(field.clone())
+                .allowing("each field at most once")
+        }
+        RonError::ExpectedDifferentLength { found, .. } => match (shape, shape.and_then(Shape::len)) {
+            (Some(shape), Some(len)) => {
+                let subject = path.as_deref().unwrap_or("the value");
+                let elements = if *found == 1 { "element" } else { "elements" };
+                SpecError::new(
+                    Kind::WrongType,
+                    file_name,
+                    format!("{subject} has {found} {elements}, but {} has {len}", shape.noun()),
+                )
+                .at(text, locations.span_of(path.as_deref().unwrap_or("")).unwrap_or_else(|| culprit.clone()))
+                .in_field(field.clone())
+                .allowing(shape.allowed())
+            }
+            _ => syntax(lowercase_first(&err.code.to_string())),
+        },
+        RonError::ExpectedStructLikeEnd | RonError::ExpectedArrayEnd if shape.is_none() => {
+            // One element too many: the culprit is an element the tuple does not have.
+            let owner = path.as_deref().and_then(schema::parent);
+            match owner.and_then(|owner| schema::shape_of(owner).map(|shape| (owner, shape))) {
+                Some((owner, owner_shape)) if owner_shape.len().is_some() => SpecError::new(
+                    Kind::WrongType,
+                    file_name,
+                    format!(
+                        "{owner} has too many elements: {} has {}",
+                        owner_shape.noun(),
+                        owner_shape.len().unwrap_or(0)
+                    ),
+                )
+                .at(text, culprit.clone())
+                .in_field(Some(owner))
+                .allowing(owner_shape.allowed()),
+                _ => syntax("expected a closing bracket".to_owned()),
+            }
+        }
+        RonError::ExpectedStructLikeEnd => syntax("expected `)`".to_owned())
+            .allowing("a `,` and another field, or `)` to close the struct"),
+        RonError::ExpectedArrayEnd => syntax("expected `]`".to_owned())
+            .allowing("a `,` and another element, or `]` to close the list"),
+        RonError::ExpectedIdentifier | RonError::SuggestRawIdentifier(_) | RonError::InvalidIdentifier(_)
+            if matches!(shape, Some(Shape::Shading | Shape::Model))
+                && token.is_some_and(|token| !matches!(token.kind, TokenKind::Comma | TokenKind::Close(_))) =>
+        {
+            wrong_type(shape.unwrap_or(Shape::Scene))
+        }
+        RonError::InvalidValueForType { .. }
+            if token.is_some_and(|token| token.kind == TokenKind::Number) && shape.is_some() =>
+        {
+            // ron reads `5f32` as an f32, which serde will not widen to f64.
+            let shape = shape.unwrap_or(Shape::Scene);
+            let subject = path.as_deref().unwrap_or("the value");
+            SpecError::new(
+                Kind::WrongType,
+                file_name,
+                format!("{subject} must be {}, found {found} with a type suffix", shape.noun()),
+            )
+            .at(text, culprit.clone())
+            .in_field(field.clone())
+            .allowing(format!("{}, written without a suffix", shape.allowed()))
+        }
+        RonError::ExpectedFloat
+        | RonError::ExpectedInteger
+        | RonError::ExpectedBoolean
+        | RonError::ExpectedString
+        | RonError::ExpectedArray
+        | RonError::ExpectedStructLike
+        | RonError::ExpectedNamedStructLike(_)
+        | RonError::ExpectedOption
+        | RonError::ExpectedUnit
+        | RonError::ExpectedMap
+        | RonError::ExpectedChar
+        | RonError::InvalidValueForType { .. }
+            if shape.is_some() =>
+        {
+            wrong_type(shape.unwrap_or(Shape::Scene))
+        }
+        RonError::SuggestRawIdentifier(name) | RonError::InvalidIdentifier(name) => {
+            syntax(format!("`{name}` is not a valid field name"))
+                .allowing("a field name: letters, digits and `_`, not starting with a digit")
+        }
+        RonError::ExpectedIdentifier => syntax(format!("expected a field name or `)`, found {found}"))
+            .allowing("a field `name: value`, or `)` to close the struct"),
+        RonError::ExpectedComma => syntax(format!("expected `,`, found {found}"))
+            .allowing("a `,` between fields and between elements"),
+        RonError::ExpectedMapColon => {
+            syntax(format!("expected `:` after the field name, found {found}")).allowing("`name: value`")
+        }
+        RonError::UnexpectedChar(_) if text.get(culprit.clone()) == Some("/") => {
+            syntax("a lone `/`: comments start with `//` or `/*`".to_owned())
+                .allowing("`// to the end of the line` or `/* ... */`")
+        }
+        RonError::TrailingCharacters => syntax(format!("found {found} after the end of the scene"))
+            .allowing("only whitespace and comments after the scene's closing `)`"),
+        RonError::UnclosedBlockComment => {
+            let open = locations.unclosed_comment.unwrap_or(culprit.start);
+            SpecError::new(Kind::Syntax, file_name, "unclosed block comment: the file ends inside it")
+                .at(text, open..open + 2)
+                .in_field(known(locations.path_at(open)))
+                .allowing("a `*/` to close every `/*`")
+        }
+        RonError::Eof => syntax("unexpected end of the file".to_owned()),
+        RonError::NoSuchExtension(name) => syntax(format!("no RON extension is named `{name}`"))
+            .allowing("`implicit_some`, `unwrap_newtypes`, `unwrap_variant_newtypes`, `explicit_struct_names`"),
+        RonError::ExceededRecursionLimit => syntax("values are nested too deeply".to_owned())
+            .allowing("at most 128 levels of brackets"),
+        code => syntax(lowercase_first(&code.to_string())),
+    }
+}
+
+/// Describes the token at `index` for a "found ..." clause.
+fn describe(text: &str, locations: &Locations, index: usize) -> String {
+    let Some(token) = locations.tokens.get(index) else {
+        return "the end of the file".to_owned();
+    };
+    let mut written: String = text.get(token.span.clone()).unwrap_or("").to_owned();
+    if written.chars().count() > 24 {
+        written = written.chars().take(20).collect::<String>() + "...";
+    }
+    let next = locations.tokens.get(index + 1).map(|token| token.kind);
+    match token.kind {
+        TokenKind::Number if written.replace('_', "").parse::<f64>().is_ok() => {
+            format!("the number `{written}`")
+        }
+        TokenKind::Text => format!("the string `{written}`"),
+        TokenKind::Ident if written == "true" || written == "false" => {
+            format!("the boolean `{written}`")
+        }
+        TokenKind::Ident if next == Some(TokenKind::Open(b')')) => format!("`{written}(...)`"),
+        TokenKind::Ident => format!("`{written}`"),
+        TokenKind::Open(b')') => "`(...)`".to_owned(),
+        TokenKind::Open(b']') => "a list `[...]`".to_owned(),
+        TokenKind::Open(_) => "a map `{...}`".to_owned(),
+        _ => format!("`{written}`"),
+    }
+}
+
+/// The innermost of `path` and its parents that the scene has, or `None` for the scene itself.
+fn known(path: Option<&str>) -> Option<String> {
+    let mut path = path?;
+    while schema::shape_of(path).is_none() {
+        path = schema::parent(path)?;
+    }
+    (!path.is_empty()).then(|| path.to_owned())
+}
+
+fn join(owner: &str, name: &str) -> String {
+    if owner.is_empty() {
+        name.to_owned()
+    } else {
+        format!("{owner}.{name}")
+    }
+}
+
+/// "`a`", "`a` or `b`", "one of `a`, `b` or `c`".
+fn one_of(names: &[&str]) -> String {
+    let quoted: Vec<String> = names.iter().map(|name| format!("`{name}`")).collect();
+    match quoted.as_slice() {
+        [] => "nothing".to_owned(),
+        [one] => one.clone(),
+        [first, second] => format!("{first} or {second}"),
+        [init @ .., last] => format!("one of {} or {last}", init.join(", ")),
+    }
+}
+
+fn lowercase_first(text: &str) -> String {
+    let mut chars = text.chars();
+    match chars.next() {
+        Some(first) => first.to_lowercase().chain(chars).collect(),
+        None => String::new(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every field that ron knows of has a shape, so every error can say what is allowed.
+    #[test]
+    fn every_raw_field_has_a_shape() {
+        let options = ron::Options::default()
+            .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
+        for (text, owner) in [
+            ("Scene(zzz: 1)", ""),
+            ("Scene(front: (zzz: 1))", "front"),
+            ("Scene(back: (zzz: 1))", "back"),
+            ("Scene(lights: [(zzz: 1)])", "lights[0]"),
+        ] {
+            let err = options.from_str::<RawScene>(text).err();
+            let Some(RonError::NoSuchStructField { expected, .. }) = err.map(|err| err.code) else {
+                panic!("{text}: expected an unknown-field error");
+            };
+            for field in expected {
+                let path = if owner.is_empty() {
+                    (*field).to_owned()
+                } else {
+                    format!("{owner}.{field}")
+                };
+                assert!(schema::shape_of(&path).is_some(), "{path} has no shape");
+            }
+        }
+    }
+
+    #[test]
+    fn lists() {
+        assert_eq!(one_of(&["a"]), "`a`");
+        assert_eq!(one_of(&["a", "b"]), "`a` or `b`");
+        assert_eq!(one_of(&["a", "b", "c"]), "one of `a`, `b` or `c`");
+    }
+}

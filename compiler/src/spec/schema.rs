@@ -1,0 +1,242 @@
+//! What each field path holds, in words, for the "allowed" part of a diagnostic.
+//!
+//! This mirrors the structs in [`raw`](super::raw); a test in `parse` checks
+//! that every field of every raw struct has a shape here.
+
+/// The shape of the value at one path.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Shape {
+    /// The top-level `Scene(...)`.
+    Scene,
+    /// `front`, or `back` when `none` is set.
+    Material { none: bool },
+    /// `lights`.
+    Lights,
+    /// One element of `lights`.
+    Light,
+    /// `shading`.
+    Shading,
+    /// `model`.
+    Model,
+    /// A flag.
+    Bool,
+    /// An RGBA colour.
+    Colour,
+    /// A light's homogeneous position.
+    Position,
+    /// A spotlight's direction.
+    Direction,
+    /// `model_view`.
+    Matrix,
+    /// One column of `model_view`.
+    Column,
+    /// One number; `range` says which values are allowed.
+    Number { range: Range },
+}
+
+/// The allowed range of one number.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Range {
+    /// Any finite number.
+    Any,
+    /// `shininess` and `spot_exponent`: [0, 128].
+    Exponent,
+    /// `spot_cutoff`: [0, 90] or 180.
+    Cutoff,
+    /// Attenuations: 0 or more.
+    NonNegative,
+}
+
+impl Range {
+    /// What the range allows, in words.
+    pub(crate) fn allowed(self) -> &'static str {
+        match self {
+            Range::Any => "a finite number",
+            Range::Exponent => "0 to 128 inclusive",
+            Range::Cutoff => "0 to 90 inclusive, or exactly 180 (no spotlight)",
+            Range::NonNegative => "0 or more",
+        }
+    }
+
+    /// Whether `value` is in the range (finiteness is checked on its own).
+    pub(crate) fn contains(self, value: f64) -> bool {
+        match self {
+            Range::Any => true,
+            Range::Exponent => (0.0..=128.0).contains(&value),
+            Range::Cutoff => (0.0..=90.0).contains(&value) || value == 180.0,
+            Range::NonNegative => value >= 0.0,
+        }
+    }
+}
+
+impl Shape {
+    /// How many elements a tuple of this shape has.
+    pub(crate) fn len(self) -> Option<usize> {
+        match self {
+            Shape::Colour | Shape::Position | Shape::Matrix | Shape::Column => Some(4),
+            Shape::Direction => Some(3),
+            _ => None,
+        }
+    }
+
+    /// A short noun phrase for messages ("a number", "a colour").
+    pub(crate) fn noun(self) -> &'static str {
+        match self {
+            Shape::Scene => "a scene",
+            Shape::Material { .. } => "a material",
+            Shape::Lights => "a list of lights",
+            Shape::Light => "a light",
+            Shape::Shading => "a shading mode",
+            Shape::Model => "a lighting model",
+            Shape::Bool => "a boolean",
+            Shape::Colour => "a colour",
+            Shape::Position => "a position",
+            Shape::Direction => "a direction",
+            Shape::Matrix => "a matrix",
+            Shape::Column => "a matrix column",
+            Shape::Number { .. } => "a number",
+        }
+    }
+
+    /// What would be accepted here, in words, with an example.
+    pub(crate) fn allowed(self) -> String {
+        match self {
+            Shape::Scene => "`Scene(...)`, or `(...)` with no name; the smallest is `Scene()`".into(),
+            Shape::Material { none: false } => "a material `(ambient: ..., diffuse: ..., specular: ..., emission: ..., shininess: ...)`".into(),
+            Shape::Material { none: true } => "`None`, or a material `(ambient: ..., diffuse: ..., specular: ..., emission: ..., shininess: ...)`".into(),
+            Shape::Lights => format!("a list of at most {} lights `[(position: ...), ...]`", super::MAX_LIGHTS),
+            Shape::Light => "a light `(position: ..., diffuse: ..., ...)`".into(),
+            Shape::Shading => "`PerVertex` or `PerFragment`".into(),
+            Shape::Model => "`BlinnPhong`, `Phong` or `Lambert`".into(),
+            Shape::Bool => "`true` or `false`".into(),
+            Shape::Colour => "4 numbers `(r, g, b, a)`".into(),
+            Shape::Position => "4 numbers `(x, y, z, w)`, w = 0 for a directional light".into(),
+            Shape::Direction => "3 numbers `(x, y, z)`".into(),
+            Shape::Matrix => "4 columns of 4 numbers `((x, x, x, 0), (y, y, y, 0), (z, z, z, 0), (t, t, t, 1))`".into(),
+            Shape::Column => "4 numbers `(a, b, c, d)`".into(),
+            Shape::Number { range: Range::Any } => "a number, such as `1.0`".into(),
+            Shape::Number { range } => format!("a number, {}", range.allowed()),
+        }
+    }
+}
+
+/// One step of a path.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Step<'a> {
+    Field(&'a str),
+    Index(usize),
+}
+
+fn steps(path: &str) -> Option<Vec<Step<'_>>> {
+    let mut steps = Vec::new();
+    let mut rest = path;
+    while !rest.is_empty() {
+        if let Some(after) = rest.strip_prefix('[') {
+            let close = after.find(']')?;
+            steps.push(Step::Index(after[..close].parse().ok()?));
+            rest = &after[close + 1..];
+        } else {
+            let after = rest.strip_prefix('.').unwrap_or(rest);
+            let end = after.find(['.', '[']).unwrap_or(after.len());
+            steps.push(Step::Field(&after[..end]));
+            rest = &after[end..];
+        }
+    }
+    Some(steps)
+}
+
+/// The shape at `path` (`""` is the scene), or `None` when the scene has no such path.
+pub(crate) fn shape_of(path: &str) -> Option<Shape> {
+    let steps = steps(path)?;
+    let mut shape = Shape::Scene;
+    for step in steps {
+        shape = child(shape, step)?;
+    }
+    Some(shape)
+}
+
+/// The path of the value that contains `path`: `lights[3]` for `lights[3].spot_cutoff`.
+pub(crate) fn parent(path: &str) -> Option<&str> {
+    if path.is_empty() {
+        return None;
+    }
+    let cut = path.rfind(['.', '[']).unwrap_or(0);
+    Some(&path[..cut])
+}
+
+fn child(shape: Shape, step: Step<'_>) -> Option<Shape> {
+    use Shape::*;
+    let any = Number { range: Range::Any };
+    Some(match (shape, step) {
+        (Scene, Step::Field(name)) => match name {
+            "shading" => Shading,
+            "model" => Model,
+            "local_viewer" | "two_side" | "separate_specular" | "normalize" => Bool,
+            "scene_ambient" => Colour,
+            "model_view" => Matrix,
+            "front" => Material { none: false },
+            "back" => Material { none: true },
+            "lights" => Lights,
+            _ => return None,
+        },
+        (Material { .. }, Step::Field(name)) => match name {
+            "ambient" | "diffuse" | "specular" | "emission" => Colour,
+            "shininess" => Number {
+                range: Range::Exponent,
+            },
+            _ => return None,
+        },
+        (Lights, Step::Index(_)) => Light,
+        (Light, Step::Field(name)) => match name {
+            "position" => Position,
+            "ambient" | "diffuse" | "specular" => Colour,
+            "spot_direction" => Direction,
+            "spot_exponent" => Number {
+                range: Range::Exponent,
+            },
+            "spot_cutoff" => Number {
+                range: Range::Cutoff,
+            },
+            "constant_attenuation" | "linear_attenuation" | "quadratic_attenuation" => Number {
+                range: Range::NonNegative,
+            },
+            _ => return None,
+        },
+        (Matrix, Step::Index(i)) if i < 4 => Column,
+        (Colour | Position | Direction | Column, Step::Index(i))
+            if shape.len().is_some_and(|n| i < n) =>
+        {
+            any
+        }
+        _ => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shapes() {
+        assert_eq!(shape_of(""), Some(Shape::Scene));
+        assert_eq!(
+            shape_of("lights[3].spot_cutoff"),
+            Some(Shape::Number {
+                range: Range::Cutoff
+            })
+        );
+        assert_eq!(
+            shape_of("model_view[3][2]"),
+            Some(Shape::Number { range: Range::Any })
+        );
+        assert_eq!(shape_of("model_view[4]"), None);
+        assert_eq!(shape_of("front.diffuse[4]"), None);
+        assert_eq!(shape_of("back"), Some(Shape::Material { none: true }));
+        assert_eq!(shape_of("front.colour"), None);
+        assert_eq!(shape_of("lights[x]"), None);
+        assert_eq!(parent("lights[3].spot_cutoff"), Some("lights[3]"));
+        assert_eq!(parent("lights[3]"), Some("lights"));
+        assert_eq!(parent("lights"), Some(""));
+        assert_eq!(parent(""), None);
+    }
+}
