@@ -99,11 +99,19 @@ pub struct Compiled {
 pub fn compile(scene: &Scene, options: &Options) -> Result<Compiled, Error> {
     let program = lighting::build(scene, lighting::BuildOptions::default());
     let lowered = lower::lower(&program)?;
-    Ok(Compiled { scene: scene.clone(), options: *options, program, lowered })
+    Ok(Compiled {
+        scene: scene.clone(),
+        options: *options,
+        program,
+        lowered,
+    })
 }
 
 /// Loads the spec at `path` and compiles it.
-pub fn compile_file(path: impl AsRef<std::path::Path>, options: &Options) -> Result<Compiled, Error> {
+pub fn compile_file(
+    path: impl AsRef<std::path::Path>,
+    options: &Options,
+) -> Result<Compiled, Error> {
     let scene = spec::load(path.as_ref())?;
     compile(&scene, options)
 }

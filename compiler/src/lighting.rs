@@ -166,8 +166,8 @@ fn shade(b: &mut Builder, scene: &Scene, eye: Handle, n: Handle, m: &MaterialTer
         // f_i (n ⊙ ĥ)^s s_cm * s_cli
         let light_specular = b.vec3(rgb(light.specular));
         let specular_color = b.mul(m.specular, light_specular);
-        let has_specular =
-            scene.model != Model::Lambert && b.as_const(specular_color).is_none_or(|c| !c.is_all(0.0));
+        let has_specular = scene.model != Model::Lambert
+            && b.as_const(specular_color).is_none_or(|c| !c.is_all(0.0));
         let mut specular = zero3;
         if has_specular {
             let lobe = match scene.model {
@@ -220,8 +220,11 @@ fn light_vector(b: &mut Builder, light: &Light, eye: Handle) -> (Handle, Option<
     }
     let at = b.vec3([x / w, y / w, z / w]);
     let to_light = b.sub(at, eye);
-    let (k0, k1, k2) =
-        (light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation);
+    let (k0, k1, k2) = (
+        light.constant_attenuation,
+        light.linear_attenuation,
+        light.quadratic_attenuation,
+    );
     if k1 == 0.0 && k2 == 0.0 {
         let vp = safe_normalize(b, to_light);
         let attenuation = 1.0 / k0.max(MIN_ATTENUATION_DENOMINATOR);

@@ -12,7 +12,11 @@ use clap::{Parser, Subcommand, ValueEnum};
 use lightc::{Compiled, Face, GlslVersion, Options, Precision, SpirvOptions, Stage};
 
 #[derive(Parser, Debug)]
-#[command(name = "lightc", version, about = "Compile declarative lighting specs to WGSL, SPIR-V and GLSL")]
+#[command(
+    name = "lightc",
+    version,
+    about = "Compile declarative lighting specs to WGSL, SPIR-V and GLSL"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -119,11 +123,17 @@ struct Failure {
 
 impl Failure {
     fn input(message: impl std::fmt::Display) -> Failure {
-        Failure { code: 1, message: message.to_string() }
+        Failure {
+            code: 1,
+            message: message.to_string(),
+        }
     }
 
     fn usage(message: impl std::fmt::Display) -> Failure {
-        Failure { code: 2, message: format!("error: {message}") }
+        Failure {
+            code: 2,
+            message: format!("error: {message}"),
+        }
     }
 }
 
@@ -131,7 +141,9 @@ impl From<lightc::Error> for Failure {
     fn from(e: lightc::Error) -> Failure {
         match e {
             lightc::Error::Spec(e) => Failure::input(e),
-            other => Failure::input(format!("error: internal compiler error, please report it: {other}")),
+            other => Failure::input(format!(
+                "error: internal compiler error, please report it: {other}"
+            )),
         }
     }
 }
@@ -167,20 +179,31 @@ fn write_stdout(bytes: &[u8]) -> Result<(), Failure> {
     let mut stdout = std::io::stdout().lock();
     match stdout.write_all(bytes).and_then(|()| stdout.flush()) {
         // A closed pipe (`lightc ... | head`) is not an error.
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
-            Err(Failure::input(format!("error: cannot write to stdout: {e}")))
-        }
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure::input(format!(
+            "error: cannot write to stdout: {e}"
+        ))),
         _ => Ok(()),
     }
 }
 
 fn run(command: Command) -> Result<(), Failure> {
     match command {
-        Command::Compile { spec, target, glsl_version, stage, output, spirv_flip_y } => {
+        Command::Compile {
+            spec,
+            target,
+            glsl_version,
+            stage,
+            output,
+            spirv_flip_y,
+        } => {
             if target != Target::Glsl && stage.is_some() {
                 return Err(Failure::usage("--stage applies only to --target glsl"));
             }
-            let options = Options { spirv: SpirvOptions { flip_y: spirv_flip_y } };
+            let options = Options {
+                spirv: SpirvOptions {
+                    flip_y: spirv_flip_y,
+                },
+            };
             let compiled = compile(&spec, &options)?;
             let emit = |bytes: Vec<u8>, path: Option<&Path>| match path {
                 Some(path) => write_output(path, &bytes),
@@ -195,7 +218,11 @@ fn run(command: Command) -> Result<(), Failure> {
                             "refusing to write binary SPIR-V to a terminal; use -o PATH or redirect stdout",
                         ));
                     }
-                    let bytes = compiled.spirv()?.iter().flat_map(|w| w.to_le_bytes()).collect();
+                    let bytes = compiled
+                        .spirv()?
+                        .iter()
+                        .flat_map(|w| w.to_le_bytes())
+                        .collect();
                     emit(bytes, output.as_deref())
                 }
                 Target::Glsl => match (stage, output) {
@@ -204,14 +231,20 @@ fn run(command: Command) -> Result<(), Failure> {
                             StageArg::Vertex => Stage::Vertex,
                             StageArg::Fragment => Stage::Fragment,
                         };
-                        emit(compiled.glsl(glsl_version, stage)?.into_bytes(), output.as_deref())
+                        emit(
+                            compiled.glsl(glsl_version, stage)?.into_bytes(),
+                            output.as_deref(),
+                        )
                     }
                     (None, Some(output)) => {
                         for stage in Stage::ALL {
                             let mut path = output.clone().into_os_string();
                             path.push(".");
                             path.push(stage.extension());
-                            write_output(Path::new(&path), compiled.glsl(glsl_version, stage)?.as_bytes())?;
+                            write_output(
+                                Path::new(&path),
+                                compiled.glsl(glsl_version, stage)?.as_bytes(),
+                            )?;
                         }
                         Ok(())
                     }
@@ -239,10 +272,17 @@ fn run(command: Command) -> Result<(), Failure> {
             let compiled = compile(&spec, &Options::default())?;
             write_stdout(compiled.ir_text().as_bytes())
         }
-        Command::Eval { spec, samples, face, evaluator, print } => {
+        Command::Eval {
+            spec,
+            samples,
+            face,
+            evaluator,
+            print,
+        } => {
             let compiled = compile(&spec, &Options::default())?;
-            let text = std::fs::read_to_string(&samples)
-                .map_err(|e| Failure::input(format!("error: cannot read {}: {e}", samples.display())))?;
+            let text = std::fs::read_to_string(&samples).map_err(|e| {
+                Failure::input(format!("error: cannot read {}: {e}", samples.display()))
+            })?;
             let samples = lightc::samples::parse(&text, &samples.display().to_string())
                 .map_err(|e| Failure::input(format!("error: {e}")))?;
             let face = match face {
@@ -254,11 +294,17 @@ fn run(command: Command) -> Result<(), Failure> {
                 let rgba = match evaluator {
                     Evaluator::Interp => compiled.eval(sample, face, Precision::F64),
                     Evaluator::InterpF32 => compiled.eval(sample, face, Precision::F32),
-                    Evaluator::Reference => {
-                        lightc::reference::shade(compiled.scene(), sample.position, sample.normal, face)
-                    }
+                    Evaluator::Reference => lightc::reference::shade(
+                        compiled.scene(),
+                        sample.position,
+                        sample.normal,
+                        face,
+                    ),
                 };
-                out.push_str(&lightc::samples::format_color(rgba, matches!(print, PrintPrecision::F32)));
+                out.push_str(&lightc::samples::format_color(
+                    rgba,
+                    matches!(print, PrintPrecision::F32),
+                ));
                 out.push('\n');
             }
             write_stdout(out.as_bytes())

@@ -38,13 +38,22 @@ pub fn parse(text: &str, file: &str) -> Result<Vec<Sample>, SamplesError> {
             column += field.chars().count() + 1;
             let token = field.trim();
             if count == 6 {
-                return Err(fail(start, "too many numbers: each sample is exactly 6, `px,py,pz,nx,ny,nz`".into()));
+                return Err(fail(
+                    start,
+                    "too many numbers: each sample is exactly 6, `px,py,pz,nx,ny,nz`".into(),
+                ));
             }
             let value: f64 = token.parse().map_err(|_| {
-                fail(start, format!("`{token}` is not a number; each sample is `px,py,pz,nx,ny,nz`"))
+                fail(
+                    start,
+                    format!("`{token}` is not a number; each sample is `px,py,pz,nx,ny,nz`"),
+                )
             })?;
             if !value.is_finite() {
-                return Err(fail(start, format!("`{token}` is not finite; samples must be finite numbers")));
+                return Err(fail(
+                    start,
+                    format!("`{token}` is not finite; samples must be finite numbers"),
+                ));
             }
             values[count] = value;
             count += 1;
@@ -94,8 +103,19 @@ mod tests {
 
     #[test]
     fn formats_round_trip() {
-        assert_eq!(format_color([0.8400000000000001, 0.84, 0.84, 1.0], true), "0.84,0.84,0.84,1");
+        assert_eq!(
+            format_color([0.8400000000000001, 0.84, 0.84, 1.0], true),
+            "0.84,0.84,0.84,1"
+        );
         let x = 0.1f64 + 0.2;
-        assert_eq!(format_color([x; 4], false).split(',').next().unwrap().parse::<f64>().unwrap(), x);
+        assert_eq!(
+            format_color([x; 4], false)
+                .split(',')
+                .next()
+                .unwrap()
+                .parse::<f64>()
+                .unwrap(),
+            x
+        );
     }
 }

@@ -8,11 +8,18 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
 }
 
 fn lightc(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_lightc")).args(args).current_dir(root()).output().expect("lightc runs")
+    Command::new(env!("CARGO_BIN_EXE_lightc"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("lightc runs")
 }
 
 fn scratch(name: &str) -> PathBuf {
@@ -34,7 +41,10 @@ fn compile_wgsl_to_stdout() {
     let out = lightc(&["compile", "specs/gl_defaults.ron", "--target", "wgsl"]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let text = stdout(&out);
-    assert!(text.contains("fn vs_main") && text.contains("fn fs_main"), "{text}");
+    assert!(
+        text.contains("fn vs_main") && text.contains("fn fs_main"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -42,7 +52,12 @@ fn eval_gl_defaults_gives_the_lecture_value() {
     // emission 0 + 0.2·0.2 + 0.8·1·1 = 0.84, alpha from the diffuse.
     let samples = scratch("defaults.txt");
     std::fs::write(&samples, "0,0,0,0,0,1\n").unwrap();
-    let out = lightc(&["eval", "specs/gl_defaults.ron", "--samples", samples.to_str().unwrap()]);
+    let out = lightc(&[
+        "eval",
+        "specs/gl_defaults.ron",
+        "--samples",
+        samples.to_str().unwrap(),
+    ]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert_eq!(stdout(&out), "0.84,0.84,0.84,1\n");
     for evaluator in ["interp-f32", "reference"] {
@@ -55,8 +70,18 @@ fn eval_gl_defaults_gives_the_lecture_value() {
             evaluator,
         ]);
         assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
-        let values: Vec<f32> = stdout(&out).trim().split(',').map(|v| v.parse().unwrap()).collect();
-        assert!(values.iter().zip([0.84f32, 0.84, 0.84, 1.0]).all(|(a, b)| (a - b).abs() < 1e-6), "{values:?}");
+        let values: Vec<f32> = stdout(&out)
+            .trim()
+            .split(',')
+            .map(|v| v.parse().unwrap())
+            .collect();
+        assert!(
+            values
+                .iter()
+                .zip([0.84f32, 0.84, 0.84, 1.0])
+                .all(|(a, b)| (a - b).abs() < 1e-6),
+            "{values:?}"
+        );
     }
 }
 
@@ -64,9 +89,17 @@ fn eval_gl_defaults_gives_the_lecture_value() {
 fn eval_prints_round_trip_values_in_order() {
     let samples = scratch("order.txt");
     std::fs::write(&samples, "0,0,0,0,0,1\n\n0,0,0,0,1,0\n0,0,0,0,0.6,0.8\n").unwrap();
-    let out = lightc(&["eval", "specs/gl_defaults.ron", "--samples", samples.to_str().unwrap(), "--print", "f64"]);
+    let out = lightc(&[
+        "eval",
+        "specs/gl_defaults.ron",
+        "--samples",
+        samples.to_str().unwrap(),
+        "--print",
+        "f64",
+    ]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
-    let lines: Vec<&str> = stdout(&out).lines().collect::<Vec<_>>();
+    let text = stdout(&out);
+    let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines.len(), 3);
     // Facing away from the light leaves only the global ambient, 0.04.
     let second: Vec<f64> = lines[1].split(',').map(|v| v.parse().unwrap()).collect();
@@ -79,7 +112,14 @@ fn eval_back_face_of_a_two_sided_scene() {
     std::fs::write(&samples, "0,0,0,0,0,1\n").unwrap();
     let path = samples.to_str().unwrap();
     let front = lightc(&["eval", "specs/two_sided.ron", "--samples", path]);
-    let back = lightc(&["eval", "specs/two_sided.ron", "--samples", path, "--face", "back"]);
+    let back = lightc(&[
+        "eval",
+        "specs/two_sided.ron",
+        "--samples",
+        path,
+        "--face",
+        "back",
+    ]);
     assert_eq!(front.status.code(), Some(0), "{}", stderr(&front));
     assert_eq!(back.status.code(), Some(0), "{}", stderr(&back));
     assert_ne!(stdout(&front), stdout(&back));
@@ -91,7 +131,14 @@ fn glsl_needs_a_stage_or_an_output() {
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("--stage"), "{}", stderr(&out));
 
-    let out = lightc(&["compile", "specs/gl_defaults.ron", "--target", "glsl", "--stage", "fragment"]);
+    let out = lightc(&[
+        "compile",
+        "specs/gl_defaults.ron",
+        "--target",
+        "glsl",
+        "--stage",
+        "fragment",
+    ]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert!(stdout(&out).starts_with("#version 330"), "{}", stdout(&out));
 
@@ -116,7 +163,14 @@ fn glsl_needs_a_stage_or_an_output() {
 #[test]
 fn spirv_binary_to_a_file() {
     let file = scratch("out.spv");
-    let out = lightc(&["compile", "specs/gl_defaults.ron", "--target", "spirv", "-o", file.to_str().unwrap()]);
+    let out = lightc(&[
+        "compile",
+        "specs/gl_defaults.ron",
+        "--target",
+        "spirv",
+        "-o",
+        file.to_str().unwrap(),
+    ]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let bytes = std::fs::read(&file).unwrap();
     assert_eq!(&bytes[..4], &0x0723_0203u32.to_le_bytes());
@@ -134,21 +188,51 @@ fn bad_input_exits_1_with_a_located_message() {
 
     let out = lightc(&["check", "specs/does-not-exist.ron"]);
     assert_eq!(out.status.code(), Some(1));
-    assert!(stderr(&out).contains("does-not-exist.ron"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("does-not-exist.ron"),
+        "{}",
+        stderr(&out)
+    );
 
     let samples = scratch("bad-samples.txt");
     std::fs::write(&samples, "0,0,0,0,0\n").unwrap();
-    let out = lightc(&["eval", "specs/gl_defaults.ron", "--samples", samples.to_str().unwrap()]);
+    let out = lightc(&[
+        "eval",
+        "specs/gl_defaults.ron",
+        "--samples",
+        samples.to_str().unwrap(),
+    ]);
     assert_eq!(out.status.code(), Some(1));
-    assert!(stderr(&out).contains("bad-samples.txt:1:"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("bad-samples.txt:1:"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]
 fn bad_usage_exits_2() {
-    assert_eq!(lightc(&["compile", "specs/gl_defaults.ron", "--target", "hlsl"]).status.code(), Some(2));
+    assert_eq!(
+        lightc(&["compile", "specs/gl_defaults.ron", "--target", "hlsl"])
+            .status
+            .code(),
+        Some(2)
+    );
     assert_eq!(lightc(&["frobnicate"]).status.code(), Some(2));
-    assert_eq!(lightc(&["compile", "specs/gl_defaults.ron"]).status.code(), Some(2));
-    let out = lightc(&["compile", "specs/gl_defaults.ron", "--target", "glsl", "--glsl-version", "100", "--stage", "vertex"]);
+    assert_eq!(
+        lightc(&["compile", "specs/gl_defaults.ron"]).status.code(),
+        Some(2)
+    );
+    let out = lightc(&[
+        "compile",
+        "specs/gl_defaults.ron",
+        "--target",
+        "glsl",
+        "--glsl-version",
+        "100",
+        "--stage",
+        "vertex",
+    ]);
     assert_eq!(out.status.code(), Some(2));
 }
 

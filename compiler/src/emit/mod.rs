@@ -69,7 +69,8 @@ pub enum GlslVersion {
 
 impl GlslVersion {
     /// The versions lightc supports, in the form `FromStr` reads.
-    pub const SUPPORTED: &'static str = "330, 400, 410, 420, 430, 440, 450, 460, 300es, 310es, 320es";
+    pub const SUPPORTED: &'static str =
+        "330, 400, 410, 420, 430, 440, 450, 460, 300es, 310es, 320es";
 
     fn naga(self) -> naga::back::glsl::Version {
         match self {
@@ -98,17 +99,30 @@ impl FromStr for GlslVersion {
     type Err = String;
 
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        let bad = || format!("unsupported GLSL version `{s}`; supported: {}", GlslVersion::SUPPORTED);
+        let bad = || {
+            format!(
+                "unsupported GLSL version `{s}`; supported: {}",
+                GlslVersion::SUPPORTED
+            )
+        };
         let (digits, es) = match s.strip_suffix("es").or_else(|| s.strip_suffix(" es")) {
             Some(d) => (d, true),
             None => (s, false),
         };
         let v: u16 = digits.parse().map_err(|_| bad())?;
-        let ok = if es { matches!(v, 300 | 310 | 320) } else { matches!(v, 330 | 400 | 410 | 420 | 430 | 440 | 450 | 460) };
+        let ok = if es {
+            matches!(v, 300 | 310 | 320)
+        } else {
+            matches!(v, 330 | 400 | 410 | 420 | 430 | 440 | 450 | 460)
+        };
         if !ok {
             return Err(bad());
         }
-        Ok(if es { GlslVersion::Es(v) } else { GlslVersion::Desktop(v) })
+        Ok(if es {
+            GlslVersion::Es(v)
+        } else {
+            GlslVersion::Desktop(v)
+        })
     }
 }
 
@@ -142,12 +156,18 @@ pub fn spirv(lowered: &Lowered, options: SpirvOptions) -> Result<Vec<u32>, EmitE
         flags,
         ..naga::back::spv::Options::default()
     };
-    Ok(naga::back::spv::write_vec(&lowered.module, &lowered.info, &spv_options, None)?)
+    Ok(naga::back::spv::write_vec(
+        &lowered.module,
+        &lowered.info,
+        &spv_options,
+        None,
+    )?)
 }
 
 /// The disassembly of SPIR-V words, one instruction a line.
 pub fn spirv_disassemble(words: &[u32]) -> Result<String, EmitError> {
-    let module = rspirv::dr::load_words(words).map_err(|e| EmitError::Disassembly(e.to_string()))?;
+    let module =
+        rspirv::dr::load_words(words).map_err(|e| EmitError::Disassembly(e.to_string()))?;
     let mut text = module.disassemble();
     text.push('\n');
     Ok(text)
@@ -162,7 +182,10 @@ pub fn glsl(lowered: &Lowered, version: GlslVersion, stage: Stage) -> Result<Str
     use naga::back::glsl;
     let mut binding_map = glsl::BindingMap::default();
     binding_map.insert(
-        naga::ResourceBinding { group: abi::TRANSFORMS_GROUP, binding: abi::TRANSFORMS_BINDING },
+        naga::ResourceBinding {
+            group: abi::TRANSFORMS_GROUP,
+            binding: abi::TRANSFORMS_BINDING,
+        },
         0,
     );
     let options = glsl::Options {
@@ -172,7 +195,11 @@ pub fn glsl(lowered: &Lowered, version: GlslVersion, stage: Stage) -> Result<Str
         zero_initialize_workgroup_memory: false,
     };
     let (shader_stage, entry_point) = stage.naga();
-    let pipeline = glsl::PipelineOptions { shader_stage, entry_point: entry_point.into(), multiview: None };
+    let pipeline = glsl::PipelineOptions {
+        shader_stage,
+        entry_point: entry_point.into(),
+        multiview: None,
+    };
     let mut out = String::new();
     let mut writer = glsl::Writer::new(
         &mut out,

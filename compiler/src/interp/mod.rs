@@ -143,7 +143,10 @@ pub fn apply<R: Real>(expr: &Expr, ty: Type, args: &[&Value<R>]) -> Value<R> {
                 Unary::Neg => Float(v.map(|x| -x), n as u8),
                 Unary::Abs => Float(v.map(R::abs), n as u8),
                 Unary::Sqrt => Float(v.map(R::sqrt), n as u8),
-                Unary::Length => Float([R::sqrt(dot(&v[..n], &v[..n])), R::ZERO, R::ZERO, R::ZERO], 1),
+                Unary::Length => Float(
+                    [R::sqrt(dot(&v[..n], &v[..n])), R::ZERO, R::ZERO, R::ZERO],
+                    1,
+                ),
                 Unary::Normalize => {
                     let len = R::sqrt(dot(&v[..n], &v[..n]));
                     Float(v.map(|x| x / len), n as u8)

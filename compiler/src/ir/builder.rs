@@ -43,7 +43,12 @@ impl Default for Builder {
 impl Builder {
     /// A builder; `fold` turns the local rewrite rules on.
     pub fn new(fold: bool) -> Builder {
-        Builder { nodes: Vec::new(), stages: Vec::new(), memo: HashMap::new(), fold }
+        Builder {
+            nodes: Vec::new(),
+            stages: Vec::new(),
+            memo: HashMap::new(),
+            fold,
+        }
     }
 
     /// The type of a node built so far.
@@ -77,10 +82,18 @@ impl Builder {
         let stage = match expr {
             Expr::Input(_) => Stage::Vertex,
             Expr::Builtin(_) | Expr::Varying(_) => Stage::Fragment,
-            ref e => e.operands().iter().map(|h| self.stages[h.index()]).max().unwrap_or(Stage::Any),
+            ref e => e
+                .operands()
+                .iter()
+                .map(|h| self.stages[h.index()])
+                .max()
+                .unwrap_or(Stage::Any),
         };
         let h = Handle::new(self.nodes.len());
-        self.nodes.push(Node { expr: expr.clone(), ty });
+        self.nodes.push(Node {
+            expr: expr.clone(),
+            ty,
+        });
         self.stages.push(stage);
         self.memo.insert(expr, h);
         h
@@ -88,7 +101,11 @@ impl Builder {
 
     /// Finishes the program, dropping nodes neither result needs.
     pub fn finish(self, position: Handle, color: Handle) -> Program {
-        let mut program = Program { nodes: self.nodes, position, color };
+        let mut program = Program {
+            nodes: self.nodes,
+            position,
+            color,
+        };
         program.compact();
         program
     }
@@ -115,7 +132,11 @@ impl Builder {
                 Binary::Mul => match (t(a), t(b)) {
                     (Type::Matrix { rows, .. }, _) => Type::float(rows),
                     (ta, tb) => {
-                        if ta.width() >= tb.width() { ta } else { tb }
+                        if ta.width() >= tb.width() {
+                            ta
+                        } else {
+                            tb
+                        }
                     }
                 },
                 Binary::Div => t(a),
@@ -131,7 +152,11 @@ impl Builder {
         let operands = expr.operands();
         let pure = !matches!(
             expr,
-            Expr::Input(_) | Expr::Builtin(_) | Expr::Uniform(_) | Expr::Const(_) | Expr::Varying(_)
+            Expr::Input(_)
+                | Expr::Builtin(_)
+                | Expr::Uniform(_)
+                | Expr::Const(_)
+                | Expr::Varying(_)
         );
         if pure && !operands.is_empty() && operands.iter().all(|&h| self.as_const(h).is_some()) {
             return self.fold_const(expr);
@@ -166,7 +191,11 @@ impl Builder {
                     return Some(inner);
                 }
             }
-            Expr::Select { condition, accept, reject } => {
+            Expr::Select {
+                condition,
+                accept,
+                reject,
+            } => {
                 if let Some(Const::Bool(c)) = self.as_const(condition) {
                     return Some(if c { accept } else { reject });
                 }
@@ -191,7 +220,10 @@ impl Builder {
         // A fold that would leave the finite world is left for the GPU to
         // compute, which keeps NaN and infinity out of emitted literals.
         if let Const::Float { value, .. } = c {
-            if value.iter().any(|x| !x.is_finite() || x.abs() > f32::MAX as f64) {
+            if value
+                .iter()
+                .any(|x| !x.is_finite() || x.abs() > f32::MAX as f64)
+            {
                 return None;
             }
         }
@@ -201,13 +233,17 @@ impl Builder {
     /// `op(select(c, k1, k2), k3)` → `select(c, op(k1, k3), op(k2, k3))`, and
     /// likewise when both operands are selects on the same condition.
     fn distribute_select(&mut self, expr: &Expr) -> Option<Handle> {
-        let Expr::Binary(op, a, b) = *expr else { return None };
+        let Expr::Binary(op, a, b) = *expr else {
+            return None;
+        };
         let split = |this: &Self, h: Handle| -> Option<(Option<Handle>, Handle, Handle)> {
             match this.nodes[h.index()].expr {
                 Expr::Const(_) => Some((None, h, h)),
-                Expr::Select { condition, accept, reject }
-                    if this.as_const(accept).is_some() && this.as_const(reject).is_some() =>
-                {
+                Expr::Select {
+                    condition,
+                    accept,
+                    reject,
+                } if this.as_const(accept).is_some() && this.as_const(reject).is_some() => {
                     Some((Some(condition), accept, reject))
                 }
                 _ => None,
@@ -222,7 +258,11 @@ impl Builder {
         };
         let accept = self.push(Expr::Binary(op, a1, b1));
         let reject = self.push(Expr::Binary(op, a2, b2));
-        Some(self.push(Expr::Select { condition, accept, reject }))
+        Some(self.push(Expr::Select {
+            condition,
+            accept,
+            reject,
+        }))
     }
 
     // Convenience constructors, used by `lighting`.
@@ -284,7 +324,11 @@ impl Builder {
 
     /// `c ? a : b`.
     pub fn select(&mut self, condition: Handle, accept: Handle, reject: Handle) -> Handle {
-        self.push(Expr::Select { condition, accept, reject })
+        self.push(Expr::Select {
+            condition,
+            accept,
+            reject,
+        })
     }
 
     /// `clamp(x, lo, hi)` with scalar bounds splatted to `x`'s width.
@@ -299,7 +343,10 @@ impl Builder {
     pub fn swizzle(&mut self, x: Handle, pattern: &[u8]) -> Handle {
         if pattern.len() == 1 {
             if let Expr::Compose(ref parts) = self.nodes[x.index()].expr {
-                if parts.iter().all(|&p| self.ty(p) == Type::Scalar(Scalar::F32)) {
+                if parts
+                    .iter()
+                    .all(|&p| self.ty(p) == Type::Scalar(Scalar::F32))
+                {
                     return parts[pattern[0] as usize];
                 }
             }

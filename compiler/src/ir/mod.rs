@@ -82,9 +82,15 @@ impl Type {
     /// `vec4<f32>`.
     pub const VEC4: Type = Type::Vector(4, Scalar::F32);
     /// `mat3x3<f32>`.
-    pub const MAT3: Type = Type::Matrix { columns: 3, rows: 3 };
+    pub const MAT3: Type = Type::Matrix {
+        columns: 3,
+        rows: 3,
+    };
     /// `mat4x4<f32>`.
-    pub const MAT4: Type = Type::Matrix { columns: 4, rows: 4 };
+    pub const MAT4: Type = Type::Matrix {
+        columns: 4,
+        rows: 4,
+    };
 
     /// The number of components of a scalar (1) or vector; `None` for matrices.
     pub fn width(self) -> Option<u8> {
@@ -105,12 +111,19 @@ impl Type {
 
     /// Whether this is a float scalar or vector.
     pub fn is_float(self) -> bool {
-        matches!(self, Type::Scalar(Scalar::F32) | Type::Vector(_, Scalar::F32))
+        matches!(
+            self,
+            Type::Scalar(Scalar::F32) | Type::Vector(_, Scalar::F32)
+        )
     }
 
     /// A float scalar (`n == 1`) or vector of `n` components.
     pub fn float(n: u8) -> Type {
-        if n == 1 { Type::F32 } else { Type::Vector(n, Scalar::F32) }
+        if n == 1 {
+            Type::F32
+        } else {
+            Type::Vector(n, Scalar::F32)
+        }
     }
 }
 
@@ -149,7 +162,10 @@ pub enum Const {
 impl Const {
     /// A float scalar.
     pub fn scalar(x: f64) -> Const {
-        Const::Float { value: [x, 0.0, 0.0, 0.0], n: 1 }
+        Const::Float {
+            value: [x, 0.0, 0.0, 0.0],
+            n: 1,
+        }
     }
 
     /// A float vector of the first `n` components of `value`.
@@ -349,7 +365,11 @@ impl Expr {
             Expr::Compose(ref parts) => parts.clone(),
             Expr::Binary(_, a, b) => vec![a, b],
             Expr::Clamp(x, lo, hi) => vec![x, lo, hi],
-            Expr::Select { condition, accept, reject } => vec![condition, accept, reject],
+            Expr::Select {
+                condition,
+                accept,
+                reject,
+            } => vec![condition, accept, reject],
         }
     }
 }
@@ -443,7 +463,10 @@ impl Program {
     /// Whether any live node reads `input`.
     pub fn uses(&self, expr: &Expr) -> bool {
         let live = self.live();
-        self.nodes.iter().zip(live).any(|(node, live)| live && node.expr == *expr)
+        self.nodes
+            .iter()
+            .zip(live)
+            .any(|(node, live)| live && node.expr == *expr)
     }
 
     /// Drops the nodes the results do not depend on, renumbering the rest.
@@ -484,7 +507,11 @@ impl Expr {
                 *lo = f(*lo);
                 *hi = f(*hi);
             }
-            Expr::Select { condition, accept, reject } => {
+            Expr::Select {
+                condition,
+                accept,
+                reject,
+            } => {
                 *condition = f(*condition);
                 *accept = f(*accept);
                 *reject = f(*reject);

@@ -44,7 +44,10 @@ fn op_name(expr: &Expr) -> String {
         Expr::Compose(_) => "compose".into(),
         Expr::Splat(_, n) => format!("splat{n}"),
         Expr::Swizzle(_, pattern) => {
-            let names: String = pattern.iter().map(|&i| ['x', 'y', 'z', 'w'][i as usize]).collect();
+            let names: String = pattern
+                .iter()
+                .map(|&i| ['x', 'y', 'z', 'w'][i as usize])
+                .collect();
             format!("swizzle.{names}")
         }
         Expr::Unary(op, _) => match op {

@@ -31,21 +31,31 @@ impl Program {
         let stages = self.stages();
         for (i, node) in self.nodes.iter().enumerate() {
             let here = Handle::new(i);
-            let fail = |message: String| Err(VerifyError { node: here, message });
+            let fail = |message: String| {
+                Err(VerifyError {
+                    node: here,
+                    message,
+                })
+            };
             let operands = node.expr.operands();
             if let Some(h) = operands.iter().find(|h| h.index() >= i) {
                 return fail(format!("operand {h} is not an earlier node"));
             }
             let t = |h: &Handle| self.nodes[h.index()].ty;
             let mixed = operands.iter().any(|h| stages[h.index()] == Stage::Vertex)
-                && operands.iter().any(|h| stages[h.index()] == Stage::Fragment);
+                && operands
+                    .iter()
+                    .any(|h| stages[h.index()] == Stage::Fragment);
             if mixed {
                 return fail("mixes vertex and fragment values without a varying".into());
             }
             let expected = match &node.expr {
                 Expr::Const(c) => {
                     if let Const::Float { value, .. } = c {
-                        if value.iter().any(|x| !x.is_finite() || x.abs() > f32::MAX as f64) {
+                        if value
+                            .iter()
+                            .any(|x| !x.is_finite() || x.abs() > f32::MAX as f64)
+                        {
                             return fail(format!("constant {c} is not a finite f32"));
                         }
                     }
@@ -112,7 +122,11 @@ impl Program {
                     }
                     t(x)
                 }
-                Expr::Select { condition, accept, reject } => {
+                Expr::Select {
+                    condition,
+                    accept,
+                    reject,
+                } => {
                     if t(condition) != Type::BOOL || t(accept) != t(reject) {
                         return fail("select needs a bool and two equal types".into());
                     }
@@ -120,7 +134,10 @@ impl Program {
                 }
             };
             if expected != node.ty {
-                return fail(format!("recorded type {} but operands give {expected}", node.ty));
+                return fail(format!(
+                    "recorded type {} but operands give {expected}",
+                    node.ty
+                ));
             }
         }
         let check_root = |h: Handle, name: &str| {
@@ -134,7 +151,10 @@ impl Program {
         check_root(self.position, "position")?;
         check_root(self.color, "color")?;
         if stages[self.position.index()] == Stage::Fragment {
-            return Err(VerifyError { node: self.position, message: "position is a fragment value".into() });
+            return Err(VerifyError {
+                node: self.position,
+                message: "position is a fragment value".into(),
+            });
         }
         Ok(())
     }

@@ -55,12 +55,18 @@ pub const TRANSFORMS_BINDING: u32 = 0;
 /// The uniform block's size in bytes.
 pub const TRANSFORMS_SIZE: u32 = 176;
 /// The uniforms in block order, with their byte offsets.
-pub const TRANSFORMS_MEMBERS: [(Uniform, u32); 3] =
-    [(Uniform::ModelView, 0), (Uniform::Projection, 64), (Uniform::NormalMatrix, 128)];
+pub const TRANSFORMS_MEMBERS: [(Uniform, u32); 3] = [
+    (Uniform::ModelView, 0),
+    (Uniform::Projection, 64),
+    (Uniform::NormalMatrix, 128),
+];
 
 /// The member index of a uniform in `Transforms`.
 pub fn member_index(u: Uniform) -> u32 {
-    TRANSFORMS_MEMBERS.iter().position(|&(m, _)| m == u).expect("every uniform is a member") as u32
+    TRANSFORMS_MEMBERS
+        .iter()
+        .position(|&(m, _)| m == u)
+        .expect("every uniform is a member") as u32
 }
 
 /// The name of the varying at `location`.
@@ -81,7 +87,13 @@ pub fn varying_binding(location: u32) -> Binding {
 
 /// A vertex attribute at `location`.
 pub fn attribute_binding(location: u32) -> Binding {
-    Binding::Location { location, interpolation: None, sampling: None, blend_src: None, per_primitive: false }
+    Binding::Location {
+        location,
+        interpolation: None,
+        sampling: None,
+        blend_src: None,
+        per_primitive: false,
+    }
 }
 
 /// The colour output.
@@ -96,25 +108,41 @@ pub(super) struct AbiTypes {
 }
 
 /// Declares the `Transforms` uniform block.
-pub(super) fn add_transforms(module: &mut Module, types: &AbiTypes) -> Handle<naga::GlobalVariable> {
+pub(super) fn add_transforms(
+    module: &mut Module,
+    types: &AbiTypes,
+) -> Handle<naga::GlobalVariable> {
     let members = TRANSFORMS_MEMBERS
         .iter()
         .map(|&(u, offset)| StructMember {
             name: Some(u.name().into()),
-            ty: if u == Uniform::NormalMatrix { types.mat3 } else { types.mat4 },
+            ty: if u == Uniform::NormalMatrix {
+                types.mat3
+            } else {
+                types.mat4
+            },
             binding: None,
             offset,
         })
         .collect();
     let ty = module.types.insert(
-        naga::Type { name: Some(TRANSFORMS.into()), inner: TypeInner::Struct { members, span: TRANSFORMS_SIZE } },
+        naga::Type {
+            name: Some(TRANSFORMS.into()),
+            inner: TypeInner::Struct {
+                members,
+                span: TRANSFORMS_SIZE,
+            },
+        },
         Span::UNDEFINED,
     );
     module.global_variables.append(
         naga::GlobalVariable {
             name: Some(TRANSFORMS_VAR.into()),
             space: naga::AddressSpace::Uniform,
-            binding: Some(naga::ResourceBinding { group: TRANSFORMS_GROUP, binding: TRANSFORMS_BINDING }),
+            binding: Some(naga::ResourceBinding {
+                group: TRANSFORMS_GROUP,
+                binding: TRANSFORMS_BINDING,
+            }),
             ty,
             init: None,
             memory_decorations: naga::MemoryDecorations::empty(),

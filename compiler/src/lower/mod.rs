@@ -14,9 +14,8 @@
 pub mod abi;
 
 use naga::{
-    Binding, BuiltIn, Expression, Function, FunctionArgument, FunctionResult, Handle,
-    Literal, MathFunction, Module, Span, Statement, StructMember, TypeInner,
-    VectorSize, proc::Emitter,
+    Binding, BuiltIn, Expression, Function, FunctionArgument, FunctionResult, Handle, Literal,
+    MathFunction, Module, Span, Statement, StructMember, TypeInner, VectorSize, proc::Emitter,
 };
 
 use crate::ir::{self, Binary, Builtin, Const, Expr, Input, Program, Stage, Unary};
@@ -65,14 +64,26 @@ struct Types {
 
 impl Types {
     fn new(module: &mut Module) -> Types {
-        let mut add = |inner: TypeInner| module.types.insert(naga::Type { name: None, inner }, Span::UNDEFINED);
+        let mut add = |inner: TypeInner| {
+            module
+                .types
+                .insert(naga::Type { name: None, inner }, Span::UNDEFINED)
+        };
         let scalar = naga::Scalar::F32;
         let vec = |n| TypeInner::Vector { size: n, scalar };
-        let mat = |n| TypeInner::Matrix { columns: n, rows: n, scalar };
+        let mat = |n| TypeInner::Matrix {
+            columns: n,
+            rows: n,
+            scalar,
+        };
         Types {
             f32: add(TypeInner::Scalar(scalar)),
             bool: add(TypeInner::Scalar(naga::Scalar::BOOL)),
-            vectors: [add(vec(VectorSize::Bi)), add(vec(VectorSize::Tri)), add(vec(VectorSize::Quad))],
+            vectors: [
+                add(vec(VectorSize::Bi)),
+                add(vec(VectorSize::Tri)),
+                add(vec(VectorSize::Quad)),
+            ],
             mat3: add(mat(VectorSize::Tri)),
             mat4: add(mat(VectorSize::Quad)),
         }
@@ -133,7 +144,10 @@ fn build_module(program: &Program) -> Module {
     let output_ty = module.types.insert(
         naga::Type {
             name: Some(abi::VERTEX_OUTPUT.into()),
-            inner: TypeInner::Struct { members, span: offset.div_ceil(16) * 16 },
+            inner: TypeInner::Struct {
+                members,
+                span: offset.div_ceil(16) * 16,
+            },
         },
         Span::UNDEFINED,
     );
@@ -160,8 +174,18 @@ fn build_module(program: &Program) -> Module {
     vs.lower_reachable(&roots, Stage::Vertex);
     let mut parts = vec![vs.value(program.position)];
     parts.extend(roots[1..].iter().map(|&h| vs.value(h)));
-    let result = vs.emitted(Expression::Compose { ty: output_ty, components: parts });
-    let vs_function = vs.finish(result, FunctionResult { ty: output_ty, binding: None }, "vs_main");
+    let result = vs.emitted(Expression::Compose {
+        ty: output_ty,
+        components: parts,
+    });
+    let vs_function = vs.finish(
+        result,
+        FunctionResult {
+            ty: output_ty,
+            binding: None,
+        },
+        "vs_main",
+    );
 
     // Fragment entry point: each varying, then front_facing when used.
     let mut fs = FunctionLowerer::new(program, &stages, &types, transforms);
@@ -187,13 +211,20 @@ fn build_module(program: &Program) -> Module {
     let color = fs.value(program.color);
     let fs_function = fs.finish(
         color,
-        FunctionResult { ty: types.vectors[2], binding: Some(abi::color_binding()) },
+        FunctionResult {
+            ty: types.vectors[2],
+            binding: Some(abi::color_binding()),
+        },
         "fs_main",
     );
 
     for (name, stage, function) in [
         (abi::VERTEX_ENTRY, naga::ShaderStage::Vertex, vs_function),
-        (abi::FRAGMENT_ENTRY, naga::ShaderStage::Fragment, fs_function),
+        (
+            abi::FRAGMENT_ENTRY,
+            naga::ShaderStage::Fragment,
+            fs_function,
+        ),
     ] {
         module.entry_points.push(naga::EntryPoint {
             name: name.into(),
@@ -211,7 +242,10 @@ fn build_module(program: &Program) -> Module {
 }
 
 fn types_for_abi(types: &Types) -> abi::AbiTypes {
-    abi::AbiTypes { mat3: types.mat3, mat4: types.mat4 }
+    abi::AbiTypes {
+        mat3: types.mat3,
+        mat4: types.mat4,
+    }
 }
 
 /// Lowers the nodes of one stage into one naga function.
@@ -293,8 +327,8 @@ impl<'a> FunctionLowerer<'a> {
                 needed[h.index()] = true;
             }
         }
-        for i in 0..needed.len() {
-            if needed[i] && self.values[i].is_none() {
+        for (i, &needed) in needed.iter().enumerate() {
+            if needed && self.values[i].is_none() {
                 debug_assert!(self.stages[i] == Stage::Any || self.stages[i] == stage);
                 let h = self.lower_node(ir::Handle::new(i));
                 self.values[i] = Some(h);
@@ -310,9 +344,15 @@ impl<'a> FunctionLowerer<'a> {
             }
             Const::Float { value, n } => {
                 let first = value[0];
-                if value[..n as usize].iter().all(|x| x.to_bits() == first.to_bits()) {
+                if value[..n as usize]
+                    .iter()
+                    .all(|x| x.to_bits() == first.to_bits())
+                {
                     let scalar = self.pre_emitted(Expression::Literal(Literal::F32(first as f32)));
-                    return self.emitted(Expression::Splat { size: vector_size(n as usize), value: scalar });
+                    return self.emitted(Expression::Splat {
+                        size: vector_size(n as usize),
+                        value: scalar,
+                    });
                 }
                 let components: Vec<_> = value[..n as usize]
                     .iter()
@@ -344,7 +384,10 @@ impl<'a> FunctionLowerer<'a> {
                         g
                     }
                 };
-                let pointer = self.emitted(Expression::AccessIndex { base: global, index: abi::member_index(u) });
+                let pointer = self.emitted(Expression::AccessIndex {
+                    base: global,
+                    index: abi::member_index(u),
+                });
                 self.emitted(Expression::Load { pointer })
             }
             Expr::Varying(_) => unreachable!("varyings are bound as fragment arguments"),
@@ -355,32 +398,51 @@ impl<'a> FunctionLowerer<'a> {
             }
             Expr::Splat(x, n) => {
                 let value = v(x);
-                self.emitted(Expression::Splat { size: vector_size(n as usize), value })
+                self.emitted(Expression::Splat {
+                    size: vector_size(n as usize),
+                    value,
+                })
             }
             Expr::Swizzle(x, ref pattern) => {
                 let vector = v(x);
                 if pattern.len() == 1 {
-                    return self.emitted(Expression::AccessIndex { base: vector, index: pattern[0] as u32 });
+                    return self.emitted(Expression::AccessIndex {
+                        base: vector,
+                        index: pattern[0] as u32,
+                    });
                 }
                 let mut components = [naga::SwizzleComponent::X; 4];
                 for (c, &p) in components.iter_mut().zip(pattern.iter()) {
                     *c = naga::SwizzleComponent::XYZW[p as usize];
                 }
                 let size = vector_size(pattern.len());
-                self.emitted(Expression::Swizzle { size, vector, pattern: components })
+                self.emitted(Expression::Swizzle {
+                    size,
+                    vector,
+                    pattern: components,
+                })
             }
             Expr::Unary(op, x) => {
                 let arg = v(x);
                 let fun = match op {
                     Unary::Neg => {
-                        return self.emitted(Expression::Unary { op: naga::UnaryOperator::Negate, expr: arg });
+                        return self.emitted(Expression::Unary {
+                            op: naga::UnaryOperator::Negate,
+                            expr: arg,
+                        });
                     }
                     Unary::Abs => MathFunction::Abs,
                     Unary::Sqrt => MathFunction::Sqrt,
                     Unary::Normalize => MathFunction::Normalize,
                     Unary::Length => MathFunction::Length,
                 };
-                self.emitted(Expression::Math { fun, arg, arg1: None, arg2: None, arg3: None })
+                self.emitted(Expression::Math {
+                    fun,
+                    arg,
+                    arg1: None,
+                    arg2: None,
+                    arg3: None,
+                })
             }
             Expr::Binary(op, a, b) => {
                 let (left, mut right) = (v(a), v(b));
@@ -392,7 +454,13 @@ impl<'a> FunctionLowerer<'a> {
                 }
                 use naga::BinaryOperator as B;
                 let binary = |op| Expression::Binary { op, left, right };
-                let math = |fun| Expression::Math { fun, arg: left, arg1: Some(right), arg2: None, arg3: None };
+                let math = |fun| Expression::Math {
+                    fun,
+                    arg: left,
+                    arg1: Some(right),
+                    arg2: None,
+                    arg3: None,
+                };
                 let expr = match op {
                     Binary::Add => binary(B::Add),
                     Binary::Sub => binary(B::Subtract),
@@ -420,9 +488,17 @@ impl<'a> FunctionLowerer<'a> {
                     arg3: None,
                 })
             }
-            Expr::Select { condition, accept, reject } => {
+            Expr::Select {
+                condition,
+                accept,
+                reject,
+            } => {
                 let (condition, accept, reject) = (v(condition), v(accept), v(reject));
-                self.emitted(Expression::Select { condition, accept, reject })
+                self.emitted(Expression::Select {
+                    condition,
+                    accept,
+                    reject,
+                })
             }
         }
     }
@@ -430,7 +506,9 @@ impl<'a> FunctionLowerer<'a> {
     fn finish(mut self, value: Handle<Expression>, result: FunctionResult, name: &str) -> Function {
         let statement = self.emitter.finish(&self.function.expressions);
         self.function.body.extend(statement);
-        self.function.body.push(Statement::Return { value: Some(value) }, Span::UNDEFINED);
+        self.function
+            .body
+            .push(Statement::Return { value: Some(value) }, Span::UNDEFINED);
         self.function.name = Some(name.into());
         self.function.result = Some(result);
         self.function

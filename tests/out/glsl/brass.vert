@@ -1,0 +1,43 @@
+#version 330 core
+struct Transforms {
+    mat4x4 model_view;
+    mat4x4 projection;
+    mat3x3 normal_matrix;
+};
+struct VertexOutput {
+    vec4 clip_position;
+    vec4 varying0_;
+};
+layout(std140) uniform Transforms_block_0Vertex { Transforms _group_0_binding_0_vs; };
+
+layout(location = 0) in vec3 _p2vs_location0;
+layout(location = 1) in vec3 _p2vs_location1;
+smooth out vec4 _vs2fs_location0;
+
+void main() {
+    vec3 position = _p2vs_location0;
+    vec3 normal = _p2vs_location1;
+    mat4x4 _e4 = _group_0_binding_0_vs.model_view;
+    mat4x4 _e6 = _group_0_binding_0_vs.projection;
+    mat3x3 _e8 = _group_0_binding_0_vs.normal_matrix;
+    vec4 _e11 = (_e4 * vec4(position, 1.0));
+    vec3 _e14 = (_e8 * normal);
+    vec3 _e24 = vec3(0.0);
+    vec3 _e31 = -(_e11.xyz);
+    vec3 _e32 = abs(_e31);
+    float _e37 = max(max(_e32.x, _e32.y), _e32.z);
+    bool _e38 = (_e37 > 0.0);
+    vec3 _e47 = vec3(-0.26726124, 0.5345225, 0.80178374);
+    float _e49 = max(dot(_e14, _e47), 0.0);
+    vec3 _e53 = (_e47 + (_e38 ? normalize((_e31 / vec3((_e38 ? _e37 : 1.0)))) : _e24));
+    vec3 _e54 = abs(_e53);
+    float _e59 = max(max(_e54.x, _e54.y), _e54.z);
+    bool _e60 = (_e59 > 0.0);
+    float _e67 = max(dot(_e14, (_e60 ? normalize((_e53 / vec3((_e60 ? _e59 : 1.0)))) : _e24)), 0.0);
+    VertexOutput _tmp_return = VertexOutput((_e6 * _e11), vec4(clamp((vec3(0.0658824, 0.0447058, 0.0054902) + ((_e49 * vec3(0.780392, 0.568627, 0.113725)) + (((_e49 > 0.0) ? ((_e67 > 0.0) ? pow(_e67, 27.8974) : 0.0) : 0.0) * vec3(0.992157, 0.941176, 0.807843)))), _e24, vec3(1.0)), 1.0));
+    gl_Position = _tmp_return.clip_position;
+    _vs2fs_location0 = _tmp_return.varying0_;
+    gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);
+    return;
+}
+

@@ -1,0 +1,51 @@
+#version 330 core
+struct Transforms {
+    mat4x4 model_view;
+    mat4x4 projection;
+    mat3x3 normal_matrix;
+};
+struct VertexOutput {
+    vec4 clip_position;
+    vec4 varying0_;
+};
+layout(std140) uniform Transforms_block_0Vertex { Transforms _group_0_binding_0_vs; };
+
+layout(location = 0) in vec3 _p2vs_location0;
+layout(location = 1) in vec3 _p2vs_location1;
+smooth out vec4 _vs2fs_location0;
+
+void main() {
+    vec3 position = _p2vs_location0;
+    vec3 normal = _p2vs_location1;
+    mat4x4 _e4 = _group_0_binding_0_vs.model_view;
+    mat4x4 _e6 = _group_0_binding_0_vs.projection;
+    mat3x3 _e8 = _group_0_binding_0_vs.normal_matrix;
+    vec4 _e11 = (_e4 * vec4(position, 1.0));
+    vec3 _e13 = _e11.xyz;
+    vec3 _e14 = (_e8 * normal);
+    vec3 _e22 = vec3(0.0);
+    vec3 _e27 = -(_e13);
+    vec3 _e28 = abs(_e27);
+    float _e33 = max(max(_e28.x, _e28.y), _e28.z);
+    bool _e34 = (_e33 > 0.0);
+    vec3 _e44 = (vec3(1.5, 2.0, 2.5) - _e13);
+    vec3 _e45 = abs(_e44);
+    float _e50 = max(max(_e45.x, _e45.y), _e45.z);
+    bool _e51 = (_e50 > 0.0);
+    vec3 _e54 = (_e44 / vec3((_e51 ? _e50 : 1.0)));
+    float _e55 = length(_e54);
+    vec3 _e58 = (_e51 ? (_e54 / vec3(_e55)) : _e22);
+    float _e59 = (_e50 * _e55);
+    float _e71 = max(dot(_e14, _e58), 0.0);
+    vec3 _e76 = (_e58 + (_e34 ? normalize((_e27 / vec3((_e34 ? _e33 : 1.0)))) : _e22));
+    vec3 _e77 = abs(_e76);
+    float _e82 = max(max(_e77.x, _e77.y), _e77.z);
+    bool _e83 = (_e82 > 0.0);
+    float _e90 = max(dot(_e14, (_e83 ? normalize((_e76 / vec3((_e83 ? _e82 : 1.0)))) : _e22)), 0.0);
+    VertexOutput _tmp_return = VertexOutput((_e6 * _e11), vec4(clamp((vec3(0.04) + ((1.0 / (0.5 + (_e59 * (0.2 + (0.05 * _e59))))) * ((vec3(0.02) + (_e71 * vec3(0.7, 0.5, 0.3))) + (((_e71 > 0.0) ? ((_e90 > 0.0) ? pow(_e90, 64.0) : 0.0) : 0.0) * vec3(0.9))))), _e22, vec3(1.0)), 1.0));
+    gl_Position = _tmp_return.clip_position;
+    _vs2fs_location0 = _tmp_return.varying0_;
+    gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);
+    return;
+}
+

@@ -1,0 +1,50 @@
+#version 330 core
+struct Transforms {
+    mat4x4 model_view;
+    mat4x4 projection;
+    mat3x3 normal_matrix;
+};
+struct VertexOutput {
+    vec4 clip_position;
+    vec4 varying0_;
+};
+layout(std140) uniform Transforms_block_0Vertex { Transforms _group_0_binding_0_vs; };
+
+layout(location = 0) in vec3 _p2vs_location0;
+layout(location = 1) in vec3 _p2vs_location1;
+smooth out vec4 _vs2fs_location0;
+
+void main() {
+    vec3 position = _p2vs_location0;
+    vec3 normal = _p2vs_location1;
+    mat4x4 _e4 = _group_0_binding_0_vs.model_view;
+    mat4x4 _e6 = _group_0_binding_0_vs.projection;
+    mat3x3 _e8 = _group_0_binding_0_vs.normal_matrix;
+    vec4 _e11 = (_e4 * vec4(position, 1.0));
+    vec3 _e13 = _e11.xyz;
+    vec3 _e14 = (_e8 * normal);
+    vec3 _e22 = vec3(0.0);
+    vec3 _e27 = -(_e13);
+    vec3 _e28 = abs(_e27);
+    float _e33 = max(max(_e28.x, _e28.y), _e28.z);
+    bool _e34 = (_e33 > 0.0);
+    vec3 _e39 = (_e34 ? normalize((_e27 / vec3((_e34 ? _e33 : 1.0)))) : _e22);
+    vec3 _e42 = (vec3(2.0) - _e13);
+    vec3 _e43 = abs(_e42);
+    float _e48 = max(max(_e43.x, _e43.y), _e43.z);
+    bool _e49 = (_e48 > 0.0);
+    vec3 _e52 = (_e42 / vec3((_e49 ? _e48 : 1.0)));
+    float _e53 = length(_e52);
+    vec3 _e56 = (_e49 ? (_e52 / vec3(_e53)) : _e22);
+    float _e57 = (_e48 * _e53);
+    float _e64 = max(dot(_e14, _e56), 0.0);
+    float _e71 = max(dot(reflect(-(_e56), _e14), _e39), 0.0);
+    float _e86 = max(dot(_e14, vec3(-0.6666667, 0.6666667, 0.33333334)), 0.0);
+    float _e100 = max(dot(reflect(vec3(0.6666667, -0.6666667, -0.33333334), _e14), _e39), 0.0);
+    VertexOutput _tmp_return = VertexOutput((_e6 * _e11), vec4(clamp(((vec3(0.04) + ((1.0 / (1.0 + (_e57 * (0.02 * _e57)))) * ((_e64 * vec3(0.6, 0.3, 0.6)) + (((_e64 > 0.0) ? ((_e71 > 0.0) ? pow(_e71, 20.0) : 0.0) : 0.0) * vec3(0.9))))) + ((_e86 * vec3(0.18, 0.09, 0.18)) + (((_e86 > 0.0) ? ((_e100 > 0.0) ? pow(_e100, 20.0) : 0.0) : 0.0) * vec3(0.54)))), _e22, vec3(1.0)), 1.0));
+    gl_Position = _tmp_return.clip_position;
+    _vs2fs_location0 = _tmp_return.varying0_;
+    gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);
+    return;
+}
+

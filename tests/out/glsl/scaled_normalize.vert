@@ -1,0 +1,51 @@
+#version 330 core
+struct Transforms {
+    mat4x4 model_view;
+    mat4x4 projection;
+    mat3x3 normal_matrix;
+};
+struct VertexOutput {
+    vec4 clip_position;
+    vec4 varying0_;
+};
+layout(std140) uniform Transforms_block_0Vertex { Transforms _group_0_binding_0_vs; };
+
+layout(location = 0) in vec3 _p2vs_location0;
+layout(location = 1) in vec3 _p2vs_location1;
+smooth out vec4 _vs2fs_location0;
+
+void main() {
+    vec3 position = _p2vs_location0;
+    vec3 normal = _p2vs_location1;
+    mat4x4 _e4 = _group_0_binding_0_vs.model_view;
+    mat4x4 _e6 = _group_0_binding_0_vs.projection;
+    mat3x3 _e8 = _group_0_binding_0_vs.normal_matrix;
+    vec4 _e11 = (_e4 * vec4(position, 1.0));
+    vec3 _e14 = (_e8 * normal);
+    vec3 _e15 = abs(_e14);
+    float _e20 = max(max(_e15.x, _e15.y), _e15.z);
+    bool _e22 = (_e20 > 0.0);
+    vec3 _e28 = vec3(0.0);
+    vec3 _e29 = (_e22 ? normalize((_e14 / vec3((_e22 ? _e20 : 1.0)))) : _e28);
+    float _e48 = max(dot(_e29, vec3(0.33333334, 0.6666667, 0.6666667)), 0.0);
+    float _e57 = max(dot(_e29, vec3(0.18257418, 0.36514837, 0.91287094)), 0.0);
+    vec3 _e66 = (_e28 - _e11.xyz);
+    vec3 _e67 = abs(_e66);
+    float _e72 = max(max(_e67.x, _e67.y), _e67.z);
+    bool _e73 = (_e72 > 0.0);
+    vec3 _e76 = (_e66 / vec3((_e73 ? _e72 : 1.0)));
+    float _e77 = length(_e76);
+    vec3 _e80 = (_e73 ? (_e76 / vec3(_e77)) : _e28);
+    float _e87 = max(dot(_e29, _e80), 0.0);
+    vec3 _e95 = (_e80 + vec3(0.0, 0.0, 1.0));
+    vec3 _e96 = abs(_e95);
+    float _e101 = max(max(_e96.x, _e96.y), _e96.z);
+    bool _e102 = (_e101 > 0.0);
+    float _e109 = max(dot(_e29, (_e102 ? normalize((_e95 / vec3((_e102 ? _e101 : 1.0)))) : _e28)), 0.0);
+    VertexOutput _tmp_return = VertexOutput((_e6 * _e11), vec4(clamp(((vec3(0.04) + ((_e48 * vec3(0.8, 0.6, 0.2)) + (((_e48 > 0.0) ? ((_e57 > 0.0) ? pow(_e57, 30.0) : 0.0) : 0.0) * vec3(0.7)))) + ((1.0 / (1.0 + ((_e72 * _e77) * 0.1))) * ((_e87 * vec3(0.32, 0.24, 0.08)) + (((_e87 > 0.0) ? ((_e109 > 0.0) ? pow(_e109, 30.0) : 0.0) : 0.0) * vec3(0.28))))), _e28, vec3(1.0)), 1.0));
+    gl_Position = _tmp_return.clip_position;
+    _vs2fs_location0 = _tmp_return.varying0_;
+    gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);
+    return;
+}
+

@@ -1,0 +1,33 @@
+struct Transforms {
+    model_view: mat4x4<f32>,
+    projection: mat4x4<f32>,
+    normal_matrix: mat3x3<f32>,
+}
+
+struct VertexOutput {
+    @builtin(position) clip_position: vec4<f32>,
+    @location(0) varying0_: vec3<f32>,
+}
+
+@group(0) @binding(0) 
+var<uniform> transforms: Transforms;
+
+@vertex 
+fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> VertexOutput {
+    let _e4 = transforms.model_view;
+    let _e6 = transforms.projection;
+    let _e8 = transforms.normal_matrix;
+    return VertexOutput((_e6 * (_e4 * vec4<f32>(position, 1f))), (_e8 * normal));
+}
+
+@fragment 
+fn fs_main(@location(0) varying0_: vec3<f32>) -> @location(0) vec4<f32> {
+    let _e2 = abs(varying0_);
+    let _e7 = max(max(_e2.x, _e2.y), _e2.z);
+    let _e9 = (_e7 > 0f);
+    let _e15 = vec3(0f);
+    let _e16 = select(_e15, normalize((varying0_ / vec3(select(1f, _e7, _e9)))), _e9);
+    let _e27 = max(dot(_e16, vec3<f32>(0.33333334f, 0.6666667f, 0.6666667f)), 0f);
+    let _e36 = max(dot(_e16, vec3<f32>(0.18257418f, 0.36514837f, 0.91287094f)), 0f);
+    return vec4<f32>(clamp(((_e27 * vec3(0.01f)) + (select(0f, select(0f, pow(_e36, 32f), (_e36 > 0f)), (_e27 > 0f)) * vec3(0.5f))), _e15, vec3(1f)), 1f);
+}

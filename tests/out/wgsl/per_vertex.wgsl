@@ -1,0 +1,56 @@
+struct Transforms {
+    model_view: mat4x4<f32>,
+    projection: mat4x4<f32>,
+    normal_matrix: mat3x3<f32>,
+}
+
+struct VertexOutput {
+    @builtin(position) clip_position: vec4<f32>,
+    @location(0) varying0_: vec4<f32>,
+}
+
+@group(0) @binding(0) 
+var<uniform> transforms: Transforms;
+
+@vertex 
+fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> VertexOutput {
+    let _e4 = transforms.model_view;
+    let _e6 = transforms.projection;
+    let _e8 = transforms.normal_matrix;
+    let _e11 = (_e4 * vec4<f32>(position, 1f));
+    let _e13 = _e11.xyz;
+    let _e14 = (_e8 * normal);
+    let _e20 = vec3(1f);
+    let _e22 = vec3(0f);
+    let _e27 = -(_e13);
+    let _e28 = abs(_e27);
+    let _e33 = max(max(_e28.x, _e28.y), _e28.z);
+    let _e34 = (_e33 > 0f);
+    let _e39 = select(_e22, normalize((_e27 / vec3(select(1f, _e33, _e34)))), _e34);
+    let _e44 = (vec3<f32>(1f, 2f, 3f) - _e13);
+    let _e45 = abs(_e44);
+    let _e50 = max(max(_e45.x, _e45.y), _e45.z);
+    let _e51 = (_e50 > 0f);
+    let _e54 = (_e44 / vec3(select(1f, _e50, _e51)));
+    let _e55 = length(_e54);
+    let _e58 = select(_e22, (_e54 / vec3(_e55)), _e51);
+    let _e65 = max(dot(_e14, _e58), 0f);
+    let _e67 = (_e58 + _e39);
+    let _e68 = abs(_e67);
+    let _e73 = max(max(_e68.x, _e68.y), _e68.z);
+    let _e74 = (_e73 > 0f);
+    let _e81 = max(dot(_e14, select(_e22, normalize((_e67 / vec3(select(1f, _e73, _e74)))), _e74)), 0f);
+    let _e94 = vec3<f32>(-0.6666667f, 0.33333334f, 0.6666667f);
+    let _e96 = max(dot(_e14, _e94), 0f);
+    let _e104 = (_e94 + _e39);
+    let _e105 = abs(_e104);
+    let _e110 = max(max(_e105.x, _e105.y), _e105.z);
+    let _e111 = (_e110 > 0f);
+    let _e118 = max(dot(_e14, select(_e22, normalize((_e104 / vec3(select(1f, _e110, _e111)))), _e111)), 0f);
+    return VertexOutput((_e6 * _e11), vec4<f32>(clamp(((vec3(0.04f) + ((1f / (1f + ((_e50 * _e55) * 0.05f))) * ((_e65 * vec3<f32>(0.2f, 0.5f, 0.3f)) + (select(0f, select(0f, pow(_e81, 96f), (_e81 > 0f)), (_e65 > 0f)) * _e20)))) + ((_e96 * vec3<f32>(0.04f, 0.1f, 0.09f)) + (select(0f, select(0f, pow(_e118, 96f), (_e118 > 0f)), (_e96 > 0f)) * vec3(0.3f)))), _e22, _e20), 1f));
+}
+
+@fragment 
+fn fs_main(@location(0) varying0_: vec4<f32>) -> @location(0) vec4<f32> {
+    return varying0_;
+}
