@@ -20,29 +20,56 @@ fn lightc_all(source: &[u8]) -> usize {
     let compiled = lightc::compile(&scene, &Options::default()).expect("compiles");
     let wgsl = compiled.wgsl().unwrap();
     let spirv = compiled.spirv().unwrap();
-    let vert = compiled.glsl(GlslVersion::Desktop(330), Stage::Vertex).unwrap();
-    let frag = compiled.glsl(GlslVersion::Desktop(330), Stage::Fragment).unwrap();
+    let vert = compiled
+        .glsl(GlslVersion::Desktop(330), Stage::Vertex)
+        .unwrap();
+    let frag = compiled
+        .glsl(GlslVersion::Desktop(330), Stage::Fragment)
+        .unwrap();
     wgsl.len() + spirv.len() + vert.len() + frag.len()
 }
 
 fn naga_all(wgsl: &str) -> usize {
     use naga::back::{glsl, spv, wgsl as wgsl_out};
     let module = naga::front::wgsl::parse_str(wgsl).expect("our WGSL parses");
-    let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
-        .validate(&module)
-        .expect("our WGSL validates");
+    let info = naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
+    .expect("our WGSL validates");
     let text = wgsl_out::write_string(&module, &info, wgsl_out::WriterFlags::empty()).unwrap();
-    let spv_options = spv::Options { flags: spv::WriterFlags::LABEL_VARYINGS, ..spv::Options::default() };
+    let spv_options = spv::Options {
+        flags: spv::WriterFlags::LABEL_VARYINGS,
+        ..spv::Options::default()
+    };
     let words = spv::write_vec(&module, &info, &spv_options, None).unwrap();
     let mut total = text.len() + words.len();
-    for (stage, entry) in [(naga::ShaderStage::Vertex, "vs_main"), (naga::ShaderStage::Fragment, "fs_main")] {
+    for (stage, entry) in [
+        (naga::ShaderStage::Vertex, "vs_main"),
+        (naga::ShaderStage::Fragment, "fs_main"),
+    ] {
         let mut out = String::new();
-        let options = glsl::Options { version: glsl::Version::Desktop(330), ..glsl::Options::default() };
-        let pipeline = glsl::PipelineOptions { shader_stage: stage, entry_point: entry.into(), multiview: None };
-        glsl::Writer::new(&mut out, &module, &info, &options, &pipeline, naga::proc::BoundsCheckPolicies::default())
-            .unwrap()
-            .write()
-            .unwrap();
+        let options = glsl::Options {
+            version: glsl::Version::Desktop(330),
+            ..glsl::Options::default()
+        };
+        let pipeline = glsl::PipelineOptions {
+            shader_stage: stage,
+            entry_point: entry.into(),
+            multiview: None,
+        };
+        glsl::Writer::new(
+            &mut out,
+            &module,
+            &info,
+            &options,
+            &pipeline,
+            naga::proc::BoundsCheckPolicies::default(),
+        )
+        .unwrap()
+        .write()
+        .unwrap();
         total += out.len();
     }
     total
@@ -71,10 +98,15 @@ fn main() {
     let spec = std::env::args()
         .skip(1)
         .find(|a| !a.starts_with('-'))
-        .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/../specs/eight_lights.ron").to_string());
+        .unwrap_or_else(|| {
+            concat!(env!("CARGO_MANIFEST_DIR"), "/../specs/eight_lights.ron").to_string()
+        });
     let source = std::fs::read(&spec).expect("read spec");
     let scene = lightc::spec::parse(&source, &spec).expect("spec parses");
-    let wgsl = lightc::compile(&scene, &Options::default()).unwrap().wgsl().unwrap();
+    let wgsl = lightc::compile(&scene, &Options::default())
+        .unwrap()
+        .wgsl()
+        .unwrap();
 
     let n_ours = calibrate(|| lightc_all(&source));
     let n_naga = calibrate(|| naga_all(&wgsl));
@@ -87,7 +119,15 @@ fn main() {
     let (ours, theirs) = (median(ours), median(theirs));
     let ratio = ours.as_secs_f64() / theirs.as_secs_f64();
     println!("spec: {spec}");
-    println!("lightc  spec -> WGSL + SPIR-V + GLSL 330 (2 stages): {:>10.1} us", ours.as_secs_f64() * 1e6);
-    println!("naga    WGSL -> parse + validate + same 4 outputs:   {:>10.1} us", theirs.as_secs_f64() * 1e6);
-    println!("ratio lightc / naga = {ratio:.3} (goal <= 1.0; median of {ROUNDS} alternating rounds)");
+    println!(
+        "lightc  spec -> WGSL + SPIR-V + GLSL 330 (2 stages): {:>10.1} us",
+        ours.as_secs_f64() * 1e6
+    );
+    println!(
+        "naga    WGSL -> parse + validate + same 4 outputs:   {:>10.1} us",
+        theirs.as_secs_f64() * 1e6
+    );
+    println!(
+        "ratio lightc / naga = {ratio:.3} (goal <= 1.0; median of {ROUNDS} alternating rounds)"
+    );
 }
