@@ -245,3 +245,54 @@ fn check_and_ir() {
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert!(stdout(&out).starts_with("; lightc IR"));
 }
+
+/// Every spec in `specs/`, sorted.
+fn specs() -> Vec<String> {
+    let mut specs: Vec<String> = std::fs::read_dir(root().join("specs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "ron"))
+        .map(|p| format!("specs/{}", p.file_name().unwrap().to_string_lossy()))
+        .collect();
+    specs.sort();
+    specs
+}
+
+#[test]
+fn output_is_byte_identical_across_processes() {
+    // Build scripts cache on output bytes: two separate runs must agree
+    // exactly (no hash-map order, no addresses, no build-profile switches).
+    for spec in specs() {
+        for target in ["wgsl", "spirv", "spirv-asm", "glsl"] {
+            let run = |n: usize| {
+                let stem = spec.trim_start_matches("specs/").trim_end_matches(".ron");
+                let base = scratch(&format!("det-{n}-{stem}-{target}"));
+                let out = lightc(&[
+                    "compile",
+                    &spec,
+                    "--target",
+                    target,
+                    "-o",
+                    base.to_str().unwrap(),
+                ]);
+                assert_eq!(
+                    out.status.code(),
+                    Some(0),
+                    "{spec} {target}: {}",
+                    stderr(&out)
+                );
+                if target == "glsl" {
+                    [base.with_extension("vert"), base.with_extension("frag")]
+                        .iter()
+                        .flat_map(|p| std::fs::read(p).unwrap())
+                        .collect::<Vec<u8>>()
+                } else {
+                    std::fs::read(&base).unwrap()
+                }
+            };
+            let (first, second) = (run(1), run(2));
+            assert!(!first.is_empty(), "{spec} {target}: empty output");
+            assert!(first == second, "{spec} {target}: two runs differ");
+        }
+    }
+}
