@@ -70,6 +70,9 @@ pub struct Sample {
 pub struct Options {
     /// SPIR-V output options.
     pub spirv: SpirvOptions,
+    /// How far the shader is specialised to its scene; `Specialize::None`
+    /// is the everything-on baseline.
+    pub specialize: lighting::Specialize,
 }
 
 /// Any error lightc reports.
@@ -97,7 +100,12 @@ pub struct Compiled {
 
 /// Compiles a scene to its IR and a validated naga module.
 pub fn compile(scene: &Scene, options: &Options) -> Result<Compiled, Error> {
-    let program = lighting::build(scene, lighting::BuildOptions::default());
+    let program = lighting::build(
+        scene,
+        lighting::BuildOptions {
+            specialize: options.specialize,
+        },
+    );
     let lowered = lower::lower(&program)?;
     Ok(Compiled {
         scene: scene.clone(),
@@ -160,8 +168,60 @@ impl Compiled {
     /// The colour at a sample, with the spec's `model_view` and the IR
     /// interpreter in the given precision.
     pub fn eval(&self, sample: &Sample, face: Face, precision: Precision) -> [f64; 4] {
-        let uniforms = interp::Uniforms::for_model_view(self.scene.model_view);
-        self.eval_with(sample, face, precision, &uniforms)
+        self.eval_with(sample, face, precision, &self.default_uniforms())
+    }
+
+    /// The uniform values the spec gives: its `model_view` (with the normal
+    /// matrix), an identity projection, and every runtime parameter's value.
+    pub fn default_uniforms(&self) -> interp::Uniforms<f64> {
+        let params = self
+            .scene
+            .dynamic
+            .iter()
+            .map(|p| p.value(&self.scene))
+            .collect();
+        interp::Uniforms::for_model_view(self.scene.model_view, params)
+    }
+
+    /// The uniform block's layout (`docs/abi.md`).
+    pub fn uniform_layout(&self) -> &lower::abi::UniformLayout {
+        &self.lowered.layout
+    }
+
+    /// The runtime parameters, in uniform-block order.
+    pub fn params(&self) -> &[spec::Param] {
+        &self.scene.dynamic
+    }
+
+    /// The uniform block's bytes for these values: little-endian f32s at
+    /// the layout's offsets, padding zeroed.
+    pub fn uniform_bytes(&self, uniforms: &interp::Uniforms<f64>) -> Vec<u8> {
+        let layout = &self.lowered.layout;
+        let mut bytes = vec![0u8; layout.size as usize];
+        let mut put = |offset: u32, values: &[f64]| {
+            for (i, &v) in values.iter().enumerate() {
+                let at = offset as usize + 4 * i;
+                bytes[at..at + 4].copy_from_slice(&(v as f32).to_le_bytes());
+            }
+        };
+        for member in &layout.members {
+            match member.uniform {
+                ir::Uniform::ModelView => put(member.offset, uniforms.model_view.as_flattened()),
+                ir::Uniform::Projection => put(member.offset, uniforms.projection.as_flattened()),
+                ir::Uniform::NormalMatrix => {
+                    for (c, column) in uniforms.normal_matrix.iter().enumerate() {
+                        put(member.offset + 16 * c as u32, column);
+                    }
+                }
+                ir::Uniform::Param { index, width } => {
+                    put(
+                        member.offset,
+                        &uniforms.params[index as usize][..width as usize],
+                    );
+                }
+            }
+        }
+        bytes
     }
 
     /// The colour at a sample with explicit uniform values.
@@ -179,7 +239,7 @@ impl Compiled {
                     position: sample.position,
                     normal: sample.normal,
                     front_facing,
-                    uniforms: *uniforms,
+                    uniforms: uniforms.clone(),
                 };
                 interp::eval(&self.program, &env)
             }

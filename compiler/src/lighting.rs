@@ -11,281 +11,496 @@
 //! - the attenuation denominator, in Horner form `k0 + d (k1 + k2 d)` so
 //!   that `k2 d²` cannot become `0 · ∞`, and bounded below by 2⁻¹²⁶.
 //!
-//! Scene values are baked in as constants, so the builder's folding removes
-//! every term the scene makes zero or constant.
+//! Every spec value reaches the IR through [`Lighting::param`] as a
+//! [`Term`]: a node, and the value when it is known at compile time. A
+//! *known* value lets the code specialise: a zero colour product drops its
+//! term, a directional light gets a constant `VP`, cutoff 180 drops the
+//! spot. A value is unknown when the spec makes it a runtime parameter
+//! (`dynamic`), or when [`Specialize::None`] asks for the general shader,
+//! which evaluates every term for every light and folds nothing: the
+//! baseline the specialisation is measured against. Both compute the same
+//! colours.
 
-use crate::ir::{Binary, Builder, Builtin, Const, Expr, Handle, Input, Program, Unary, Uniform};
-use crate::spec::{Light, Material, Model, Scene, Shading};
+use crate::ir::{
+    Binary, Builder, Builtin, Const, Expr, Handle, Input, ParamDecl, Program, Unary, Uniform,
+};
+use crate::spec::{LightField, MaterialField, Model, Param, Scene, Shading, Side};
 
 /// The smallest attenuation denominator: f32's least positive normal.
 pub const MIN_ATTENUATION_DENOMINATOR: f64 = f32::MIN_POSITIVE as f64;
 
-/// Options for building the IR.
-#[derive(Clone, Copy, Debug)]
-pub struct BuildOptions {
-    /// Run the builder's folding and simplification rules.
-    pub fold: bool,
+/// How much the shader is specialised to its scene.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Specialize {
+    /// Fold constants and drop every term the scene makes zero or constant.
+    #[default]
+    Full,
+    /// Everything on: every term of every light is evaluated, nothing is
+    /// folded. The measurement baseline.
+    None,
 }
 
-impl Default for BuildOptions {
-    fn default() -> Self {
-        BuildOptions { fold: true }
+/// Options for building the IR.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct BuildOptions {
+    /// How much to specialise.
+    pub specialize: Specialize,
+}
+
+/// A value in the equation: its node and, when known at compile time, its value.
+#[derive(Clone, Copy, Debug)]
+struct Term {
+    h: Handle,
+    known: Option<[f64; 4]>,
+}
+
+impl Term {
+    fn is_known_zero(&self, n: usize) -> bool {
+        self.known.is_some_and(|v| v[..n].iter().all(|&x| x == 0.0))
     }
 }
 
 /// Builds the lighting program for a scene.
 pub fn build(scene: &Scene, options: BuildOptions) -> Program {
-    let mut b = Builder::new(options.fold);
-    let position = b.push(Expr::Input(Input::Position));
-    let normal = b.push(Expr::Input(Input::Normal));
-    let model_view = b.push(Expr::Uniform(Uniform::ModelView));
-    let projection = b.push(Expr::Uniform(Uniform::Projection));
-    let normal_matrix = b.push(Expr::Uniform(Uniform::NormalMatrix));
-
-    let one = b.scalar(1.0);
-    let object = b.compose(&[position, one]);
-    let eye4 = b.mul(model_view, object);
-    let clip = b.mul(projection, eye4);
-    let eye = b.swizzle(eye4, &[0, 1, 2]);
-    let mut n = b.mul(normal_matrix, normal);
-    if scene.normalize {
-        n = safe_normalize(&mut b, n);
-    }
-
-    let color = match scene.shading {
-        Shading::PerVertex => {
-            let front = MaterialTerms::constant(&mut b, &scene.front);
-            let front = shade(&mut b, scene, eye, n, &front);
-            let front = b.push(Expr::Varying(front));
-            if scene.two_side {
-                let back = MaterialTerms::constant(&mut b, scene.back_material());
-                let flipped = b.unary(Unary::Neg, n);
-                let back = shade(&mut b, scene, eye, flipped, &back);
-                let back = b.push(Expr::Varying(back));
-                let facing = b.push(Expr::Builtin(Builtin::FrontFacing));
-                b.select(facing, front, back)
-            } else {
-                front
-            }
-        }
-        Shading::PerFragment => {
-            let eye = b.push(Expr::Varying(eye));
-            let n = b.push(Expr::Varying(n));
-            let n = safe_normalize(&mut b, n);
-            if scene.two_side {
-                // One evaluation with the face's normal and material, not two.
-                let facing = b.push(Expr::Builtin(Builtin::FrontFacing));
-                let flipped = b.unary(Unary::Neg, n);
-                let n = b.select(facing, n, flipped);
-                let front = MaterialTerms::constant(&mut b, &scene.front);
-                let back = MaterialTerms::constant(&mut b, scene.back_material());
-                let material = MaterialTerms::select(&mut b, facing, &front, &back);
-                shade(&mut b, scene, eye, n, &material)
-            } else {
-                let front = MaterialTerms::constant(&mut b, &scene.front);
-                shade(&mut b, scene, eye, n, &front)
-            }
-        }
+    let general = options.specialize == Specialize::None;
+    let mut l = Lighting {
+        b: Builder::new(!general),
+        scene,
+        general,
+        params: scene
+            .dynamic
+            .iter()
+            .map(|p| ParamDecl {
+                ident: p.ident(),
+                width: p.width(),
+            })
+            .collect(),
     };
-    b.finish(clip, color)
+    let (position, color) = l.program();
+    l.b.finish(position, color, l.params)
 }
 
-/// A material's terms as IR values (constants, or selects by facing).
+struct Lighting<'a> {
+    b: Builder,
+    scene: &'a Scene,
+    general: bool,
+    params: Vec<ParamDecl>,
+}
+
+/// A material's terms: colours as RGB `vec3`s, shininess and alpha as scalars.
 struct MaterialTerms {
-    ambient: Handle,
-    diffuse: Handle,
-    specular: Handle,
-    emission: Handle,
-    shininess: Handle,
+    ambient: Term,
+    diffuse: Term,
+    specular: Term,
+    emission: Term,
+    shininess: Term,
     alpha: Handle,
 }
 
-impl MaterialTerms {
-    fn constant(b: &mut Builder, m: &Material) -> MaterialTerms {
-        let rgb = |b: &mut Builder, c: [f64; 4]| b.vec3([c[0], c[1], c[2]]);
-        MaterialTerms {
-            ambient: rgb(b, m.ambient),
-            diffuse: rgb(b, m.diffuse),
-            specular: rgb(b, m.specular),
-            emission: rgb(b, m.emission),
-            shininess: b.scalar(m.shininess),
-            alpha: b.scalar(m.diffuse[3].clamp(0.0, 1.0)),
+impl Lighting<'_> {
+    /// A spec value: a uniform when dynamic, else a constant that is known
+    /// unless the general shader is being built.
+    fn param(&mut self, param: Param) -> Term {
+        let value = param.value(self.scene);
+        let width = param.width();
+        if let Ok(index) = self.scene.dynamic.binary_search(&param) {
+            let index = u16::try_from(index).expect("parameters fit in u16");
+            let h = self.b.push(Expr::Uniform(Uniform::Param { index, width }));
+            return Term { h, known: None };
+        }
+        let h = self.b.push(Expr::Const(Const::vector(value, width)));
+        Term {
+            h,
+            known: (!self.general).then_some(value),
         }
     }
 
-    fn select(b: &mut Builder, c: Handle, f: &MaterialTerms, k: &MaterialTerms) -> MaterialTerms {
+    /// The RGB part of a colour parameter.
+    fn rgb(&mut self, param: Param) -> Term {
+        let t = self.param(param);
+        let h = self.b.swizzle(t.h, &[0, 1, 2]);
+        Term {
+            h,
+            known: t.known.map(|v| [v[0], v[1], v[2], 0.0]),
+        }
+    }
+
+    /// A compile-time flag: a constant, a `Select` condition in the general shader.
+    fn flag(&mut self, value: bool) -> Option<Handle> {
+        self.general.then(|| self.b.boolean(value))
+    }
+
+    fn material(&mut self, side: Side) -> MaterialTerms {
+        // A scene without a back material lights back faces with the front one.
+        let side = if self.scene.back.is_none() {
+            Side::Front
+        } else {
+            side
+        };
+        let diffuse = self.param(Param::Material(side, MaterialField::Diffuse));
+        let a = self.b.swizzle(diffuse.h, &[3]);
+        let alpha = self.b.clamp(a, 0.0, 1.0);
         MaterialTerms {
-            ambient: b.select(c, f.ambient, k.ambient),
-            diffuse: b.select(c, f.diffuse, k.diffuse),
-            specular: b.select(c, f.specular, k.specular),
-            emission: b.select(c, f.emission, k.emission),
-            shininess: b.select(c, f.shininess, k.shininess),
+            ambient: self.rgb(Param::Material(side, MaterialField::Ambient)),
+            diffuse: self.rgb(Param::Material(side, MaterialField::Diffuse)),
+            specular: self.rgb(Param::Material(side, MaterialField::Specular)),
+            emission: self.rgb(Param::Material(side, MaterialField::Emission)),
+            shininess: self.param(Param::Material(side, MaterialField::Shininess)),
+            alpha,
+        }
+    }
+
+    /// Per-component `select(c, front, back)` of two materials; a term
+    /// stays known where both faces agree (the select folds away).
+    fn select_material(
+        &mut self,
+        c: Handle,
+        f: &MaterialTerms,
+        k: &MaterialTerms,
+    ) -> MaterialTerms {
+        let pick = |b: &mut Builder, x: Term, y: Term| {
+            let h = b.select(c, x.h, y.h);
+            let same = x.known.is_some() && h == x.h;
+            Term {
+                h,
+                known: if same { x.known } else { None },
+            }
+        };
+        let b = &mut self.b;
+        MaterialTerms {
+            ambient: pick(b, f.ambient, k.ambient),
+            diffuse: pick(b, f.diffuse, k.diffuse),
+            specular: pick(b, f.specular, k.specular),
+            emission: pick(b, f.emission, k.emission),
+            shininess: pick(b, f.shininess, k.shininess),
             alpha: b.select(c, f.alpha, k.alpha),
         }
     }
-}
 
-/// The colour at eye-space point `eye` with normal `n`: the whole equation.
-fn shade(b: &mut Builder, scene: &Scene, eye: Handle, n: Handle, m: &MaterialTerms) -> Handle {
-    let rgb = |c: [f64; 4]| [c[0], c[1], c[2]];
-    let zero3 = b.vec3([0.0; 3]);
-    let zero = b.scalar(0.0);
+    /// The clip position and the colour.
+    fn program(&mut self) -> (Handle, Handle) {
+        let b = &mut self.b;
+        let position = b.push(Expr::Input(Input::Position));
+        let normal = b.push(Expr::Input(Input::Normal));
+        let model_view = b.push(Expr::Uniform(Uniform::ModelView));
+        let projection = b.push(Expr::Uniform(Uniform::Projection));
+        let normal_matrix = b.push(Expr::Uniform(Uniform::NormalMatrix));
 
-    // e_cm + a_cm * a_cs
-    let scene_ambient = b.vec3(rgb(scene.scene_ambient));
-    let global = b.mul(m.ambient, scene_ambient);
-    let mut primary = b.add(m.emission, global);
-    let mut secondary = zero3;
+        let one = b.scalar(1.0);
+        let object = b.compose(&[position, one]);
+        let eye4 = b.mul(model_view, object);
+        let clip = b.mul(projection, eye4);
+        let eye = b.swizzle(eye4, &[0, 1, 2]);
+        let mut n = b.mul(normal_matrix, normal);
+        if self.scene.normalize {
+            n = safe_normalize(b, n);
+        }
 
-    // The unit vector from the vertex to the eye: VP_e, or (0, 0, 1).
-    let to_eye = if scene.local_viewer {
-        let away = b.unary(Unary::Neg, eye);
-        safe_normalize(b, away)
-    } else {
-        b.vec3([0.0, 0.0, 1.0])
-    };
+        let two_side = self.scene.two_side || self.general;
+        let color = match self.scene.shading {
+            Shading::PerVertex => {
+                let material = self.material(Side::Front);
+                let front = self.shade(eye, n, &material);
+                let front = self.b.push(Expr::Varying(front));
+                if two_side {
+                    let back_material = self.material(Side::Back);
+                    let flipped = self.b.unary(Unary::Neg, n);
+                    let back_n = self.face_normal(n, flipped);
+                    let back = self.shade(eye, back_n, &back_material);
+                    let back = self.b.push(Expr::Varying(back));
+                    let use_front = self.use_front();
+                    self.b.select(use_front, front, back)
+                } else {
+                    front
+                }
+            }
+            Shading::PerFragment => {
+                let eye = self.b.push(Expr::Varying(eye));
+                let n = self.b.push(Expr::Varying(n));
+                let n = safe_normalize(&mut self.b, n);
+                if two_side {
+                    // One evaluation with the face's normal and material, not two.
+                    let use_front = self.use_front();
+                    let flipped = self.b.unary(Unary::Neg, n);
+                    let back_n = self.face_normal(n, flipped);
+                    let n = self.b.select(use_front, n, back_n);
+                    let front = self.material(Side::Front);
+                    let back = self.material(Side::Back);
+                    let material = self.select_material(use_front, &front, &back);
+                    self.shade(eye, n, &material)
+                } else {
+                    let material = self.material(Side::Front);
+                    self.shade(eye, n, &material)
+                }
+            }
+        };
+        (clip, color)
+    }
 
-    for light in &scene.lights {
-        let (vp, attenuation) = light_vector(b, light, eye);
-        let spot = spot_factor(b, light, vp);
-        let scale = match (attenuation, spot) {
-            (Some(a), Some(s)) => Some(b.mul(a, s)),
-            (a, s) => a.or(s),
+    /// The back face's normal: `−n` with `two_side`, else `n` (only the
+    /// general shader asks when the scene is one-sided).
+    fn face_normal(&mut self, n: Handle, flipped: Handle) -> Handle {
+        match self.flag(self.scene.two_side) {
+            Some(two_side) => self.b.select(two_side, flipped, n),
+            None => flipped,
+        }
+    }
+
+    /// Whether the fragment takes the front colour: `front_facing`, or
+    /// always for a one-sided scene.
+    fn use_front(&mut self) -> Handle {
+        let facing = self.b.push(Expr::Builtin(Builtin::FrontFacing));
+        match self.flag(self.scene.two_side) {
+            Some(two_side) => {
+                let yes = self.b.boolean(true);
+                self.b.select(two_side, facing, yes)
+            }
+            None => facing,
+        }
+    }
+
+    /// The colour at eye-space point `eye` with normal `n`: the whole equation.
+    fn shade(&mut self, eye: Handle, n: Handle, m: &MaterialTerms) -> Handle {
+        let zero3 = self.b.vec3([0.0; 3]);
+        let zero = self.b.scalar(0.0);
+
+        // e_cm + a_cm * a_cs
+        let scene_ambient = self.rgb(Param::SceneAmbient);
+        let global = self.b.mul(m.ambient.h, scene_ambient.h);
+        let mut primary = self.b.add(m.emission.h, global);
+        let mut secondary = zero3;
+
+        // The unit vector from the vertex to the eye: VP_e, or (0, 0, 1).
+        let infinite = self.b.vec3([0.0, 0.0, 1.0]);
+        let to_eye = match (self.scene.local_viewer, self.flag(self.scene.local_viewer)) {
+            (_, Some(local)) => {
+                let away = self.b.unary(Unary::Neg, eye);
+                let local_eye = safe_normalize(&mut self.b, away);
+                self.b.select(local, local_eye, infinite)
+            }
+            (true, None) => {
+                let away = self.b.unary(Unary::Neg, eye);
+                safe_normalize(&mut self.b, away)
+            }
+            (false, None) => infinite,
         };
 
-        // a_cm * a_cli + (n ⊙ VP) d_cm * d_cli
-        let light_ambient = b.vec3(rgb(light.ambient));
-        let ambient = b.mul(m.ambient, light_ambient);
-        let n_dot_vp = b.dot(n, vp);
-        let n_dot_vp = b.max(n_dot_vp, zero);
-        let light_diffuse = b.vec3(rgb(light.diffuse));
-        let diffuse_color = b.mul(m.diffuse, light_diffuse);
-        let diffuse = b.mul(n_dot_vp, diffuse_color);
-        let mut term = b.add(ambient, diffuse);
-
-        // f_i (n ⊙ ĥ)^s s_cm * s_cli
-        let light_specular = b.vec3(rgb(light.specular));
-        let specular_color = b.mul(m.specular, light_specular);
-        let has_specular = scene.model != Model::Lambert
-            && b.as_const(specular_color).is_none_or(|c| !c.is_all(0.0));
-        let mut specular = zero3;
-        if has_specular {
-            let lobe = match scene.model {
-                Model::BlinnPhong => {
-                    let h = b.add(vp, to_eye);
-                    let h = safe_normalize(b, h);
-                    b.dot(n, h)
-                }
-                Model::Phong => {
-                    let minus_vp = b.unary(Unary::Neg, vp);
-                    let r = b.binary(Binary::Reflect, minus_vp, n);
-                    b.dot(r, to_eye)
-                }
-                Model::Lambert => unreachable!("Lambert has no specular term"),
+        for index in 0..self.scene.lights.len() {
+            let (vp, attenuation) = self.light_vector(index, eye);
+            let spot = self.spot_factor(index, vp);
+            let b = &mut self.b;
+            let scale = match (attenuation, spot) {
+                (Some(a), Some(s)) => Some(b.mul(a, s)),
+                (a, s) => a.or(s),
             };
-            let lobe = b.max(lobe, zero);
-            let power = gl_pow(b, lobe, m.shininess);
-            let lit = b.binary(Binary::Greater, n_dot_vp, zero);
-            let f_power = b.select(lit, power, zero);
-            specular = b.mul(f_power, specular_color);
+
+            // a_cm * a_cli + (n ⊙ VP) d_cm * d_cli
+            let light_ambient = self.rgb(Param::Light(index, LightField::Ambient));
+            let ambient = self.product(m.ambient, light_ambient);
+            let b = &mut self.b;
+            let n_dot_vp = b.dot(n, vp);
+            let n_dot_vp = b.max(n_dot_vp, zero);
+            let light_diffuse = self.rgb(Param::Light(index, LightField::Diffuse));
+            let diffuse_color = self.product(m.diffuse, light_diffuse);
+            let b = &mut self.b;
+            let diffuse = b.mul(n_dot_vp, diffuse_color.h);
+            let mut term = b.add(ambient.h, diffuse);
+
+            // f_i (n ⊙ ĥ)^s s_cm * s_cli
+            let light_specular = self.rgb(Param::Light(index, LightField::Specular));
+            let specular_color = self.product(m.specular, light_specular);
+            let mut specular = zero3;
+            if self.scene.model != Model::Lambert && !specular_color.is_known_zero(3) {
+                let b = &mut self.b;
+                let lobe = match self.scene.model {
+                    Model::BlinnPhong => {
+                        let h = b.add(vp, to_eye);
+                        let h = safe_normalize(b, h);
+                        b.dot(n, h)
+                    }
+                    Model::Phong => {
+                        let minus_vp = b.unary(Unary::Neg, vp);
+                        let r = b.binary(Binary::Reflect, minus_vp, n);
+                        b.dot(r, to_eye)
+                    }
+                    Model::Lambert => unreachable!("Lambert has no specular term"),
+                };
+                let lobe = b.max(lobe, zero);
+                let power = gl_pow(b, lobe, m.shininess);
+                let lit = b.binary(Binary::Greater, n_dot_vp, zero);
+                let f_power = b.select(lit, power, zero);
+                specular = b.mul(f_power, specular_color.h);
+            }
+            let b = &mut self.b;
+            // The general shader keeps both sums and picks by the flag below.
+            if self.scene.separate_specular || self.general {
+                let scaled = scale.map_or(specular, |s| b.mul(s, specular));
+                secondary = b.add(secondary, scaled);
+            } else {
+                term = b.add(term, specular);
+            }
+            let scaled = scale.map_or(term, |s| b.mul(s, term));
+            primary = b.add(primary, scaled);
         }
-        if scene.separate_specular {
-            let scaled = scale.map_or(specular, |s| b.mul(s, specular));
-            secondary = b.add(secondary, scaled);
+
+        let separate = self.flag(self.scene.separate_specular);
+        let b = &mut self.b;
+        let split = |b: &mut Builder| {
+            let p = b.clamp(primary, 0.0, 1.0);
+            let s = b.clamp(secondary, 0.0, 1.0);
+            let sum = b.add(p, s);
+            b.clamp(sum, 0.0, 1.0)
+        };
+        let rgb = match separate {
+            Some(flag) => {
+                let apart = split(b);
+                let sum = b.add(primary, secondary);
+                let together = b.clamp(sum, 0.0, 1.0);
+                b.select(flag, apart, together)
+            }
+            None if self.scene.separate_specular => split(b),
+            None => b.clamp(primary, 0.0, 1.0),
+        };
+        b.compose(&[rgb, m.alpha])
+    }
+
+    /// `x * y` of two colours, known when both are.
+    fn product(&mut self, x: Term, y: Term) -> Term {
+        let h = self.b.mul(x.h, y.h);
+        let known = match (x.known, y.known) {
+            (Some(a), Some(b)) => Some([a[0] * b[0], a[1] * b[1], a[2] * b[2], 0.0]),
+            // A known zero times anything is zero.
+            (Some(a), _) | (_, Some(a)) if a[..3].iter().all(|&c| c == 0.0) => Some([0.0; 4]),
+            _ => None,
+        };
+        Term { h, known }
+    }
+
+    /// `VP_pli`, the unit vector from the vertex to the light, and the
+    /// attenuation, `None` where it is exactly 1.
+    fn light_vector(&mut self, index: usize, eye: Handle) -> (Handle, Option<Handle>) {
+        let position = self.param(Param::Light(index, LightField::Position));
+        let k0 = self.param(Param::Light(index, LightField::ConstantAttenuation));
+        let k1 = self.param(Param::Light(index, LightField::LinearAttenuation));
+        let k2 = self.param(Param::Light(index, LightField::QuadraticAttenuation));
+        let b = &mut self.b;
+        let xyz = b.swizzle(position.h, &[0, 1, 2]);
+
+        if let Some(p) = position.known {
+            if p[3] == 0.0 {
+                return (safe_normalize(b, xyz), None);
+            }
+        }
+        let w = b.swizzle(position.h, &[3]);
+        let zero = b.scalar(0.0);
+        let one = b.scalar(1.0);
+        // A directional light's w is 0: divide by 1 instead, and pick below.
+        let directional = position
+            .known
+            .is_none()
+            .then(|| b.binary(Binary::Equal, w, zero));
+        let divisor = match directional {
+            Some(d) => b.select(d, one, w),
+            None => w,
+        };
+        let at = b.div(xyz, divisor);
+        let to_light = b.sub(at, eye);
+
+        let constant_only = k1.is_known_zero(1) && k2.is_known_zero(1);
+        let (vp, attenuation) = if constant_only {
+            let vp = safe_normalize(b, to_light);
+            let attenuation = match k0.known {
+                Some(k) => {
+                    let a = 1.0 / k[0].max(MIN_ATTENUATION_DENOMINATOR);
+                    (a != 1.0).then(|| b.scalar(a))
+                }
+                None => {
+                    let floor = b.scalar(MIN_ATTENUATION_DENOMINATOR);
+                    let denominator = b.max(k0.h, floor);
+                    Some(b.div(one, denominator))
+                }
+            };
+            (vp, attenuation)
         } else {
-            term = b.add(term, specular);
+            let (vp, d) = safe_normalize_with_length(b, to_light);
+            // k0 + d (k1 + k2 d)
+            let k2d = b.mul(k2.h, d);
+            let inner = b.add(k1.h, k2d);
+            let outer = b.mul(d, inner);
+            let mut denominator = b.add(k0.h, outer);
+            // Every term is non-negative, so the denominator is at least k0,
+            // and the floor is only needed when k0 may be below it.
+            if k0.known.is_none_or(|k| k[0] < MIN_ATTENUATION_DENOMINATOR) {
+                let floor = b.scalar(MIN_ATTENUATION_DENOMINATOR);
+                denominator = b.max(denominator, floor);
+            }
+            (vp, Some(b.div(one, denominator)))
+        };
+        match directional {
+            Some(d) => {
+                let direction = safe_normalize(b, xyz);
+                let vp = b.select(d, direction, vp);
+                let attenuation = attenuation.map(|a| b.select(d, one, a));
+                (vp, attenuation)
+            }
+            None => (vp, attenuation),
         }
-        let scaled = scale.map_or(term, |s| b.mul(s, term));
-        primary = b.add(primary, scaled);
     }
 
-    let rgb = if scene.separate_specular {
-        let primary = b.clamp(primary, 0.0, 1.0);
-        let secondary = b.clamp(secondary, 0.0, 1.0);
-        let sum = b.add(primary, secondary);
-        b.clamp(sum, 0.0, 1.0)
-    } else {
-        b.clamp(primary, 0.0, 1.0)
-    };
-    b.compose(&[rgb, m.alpha])
-}
-
-/// `VP_pli`, the unit vector from the vertex to the light, and the
-/// attenuation, `None` where it is exactly 1.
-fn light_vector(b: &mut Builder, light: &Light, eye: Handle) -> (Handle, Option<Handle>) {
-    let [x, y, z, w] = light.position;
-    if light.is_directional() {
-        let direction = b.vec3([x, y, z]);
-        return (safe_normalize(b, direction), None);
+    /// The spotlight factor, `None` where it is exactly 1 (cutoff 180).
+    fn spot_factor(&mut self, index: usize, vp: Handle) -> Option<Handle> {
+        let cutoff = self.param(Param::Light(index, LightField::SpotCutoff));
+        // The cutoff term holds cos(spot_cutoff): −1 for 180, else in [0, 1].
+        if cutoff.known.is_some_and(|c| c[0] == -1.0) {
+            return None;
+        }
+        let direction = self.param(Param::Light(index, LightField::SpotDirection));
+        let exponent = self.param(Param::Light(index, LightField::SpotExponent));
+        let b = &mut self.b;
+        // P_pli V ⊙ ŝ = (−VP) · ŝ = VP · (−ŝ).
+        let minus_s = match direction.known {
+            Some([x, y, z, _]) => {
+                let len = (x * x + y * y + z * z).sqrt();
+                b.vec3([-x / len, -y / len, -z / len])
+            }
+            None => {
+                let s = safe_normalize(b, direction.h);
+                b.unary(Unary::Neg, s)
+            }
+        };
+        let cosine = b.dot(vp, minus_s);
+        let inside = b.binary(Binary::GreaterEqual, cosine, cutoff.h);
+        let zero = b.scalar(0.0);
+        // Inside the cone the cosine is at least cos(cutoff) ≥ 0, and glpow's
+        // own `x > 0` test covers the edge, so no clamp is needed.
+        let power = gl_pow(b, cosine, exponent);
+        let spot = b.select(inside, power, zero);
+        if cutoff.known.is_some() {
+            return Some(spot);
+        }
+        // A run-time cutoff may be 180 (cosine −1): no spot at all then.
+        let one = b.scalar(1.0);
+        let none = b.binary(Binary::Less, cutoff.h, zero);
+        Some(b.select(none, one, spot))
     }
-    let at = b.vec3([x / w, y / w, z / w]);
-    let to_light = b.sub(at, eye);
-    let (k0, k1, k2) = (
-        light.constant_attenuation,
-        light.linear_attenuation,
-        light.quadratic_attenuation,
-    );
-    if k1 == 0.0 && k2 == 0.0 {
-        let vp = safe_normalize(b, to_light);
-        let attenuation = 1.0 / k0.max(MIN_ATTENUATION_DENOMINATOR);
-        return (vp, (attenuation != 1.0).then(|| b.scalar(attenuation)));
-    }
-    let (vp, d) = safe_normalize_with_length(b, to_light);
-    // k0 + d (k1 + k2 d)
-    let k2 = b.scalar(k2);
-    let k2d = b.mul(k2, d);
-    let k1 = b.scalar(k1);
-    let inner = b.add(k1, k2d);
-    let outer = b.mul(d, inner);
-    let k0h = b.scalar(k0);
-    let mut denominator = b.add(k0h, outer);
-    // Every term is non-negative, so the denominator is at least k0 and the
-    // bound is only needed when k0 is below it.
-    if k0 < MIN_ATTENUATION_DENOMINATOR {
-        let floor = b.scalar(MIN_ATTENUATION_DENOMINATOR);
-        denominator = b.max(denominator, floor);
-    }
-    let one = b.scalar(1.0);
-    (vp, Some(b.div(one, denominator)))
-}
-
-/// The spotlight factor, `None` where it is exactly 1 (cutoff 180).
-fn spot_factor(b: &mut Builder, light: &Light, vp: Handle) -> Option<Handle> {
-    if !light.is_spot() {
-        return None;
-    }
-    let [x, y, z] = light.spot_direction;
-    let len = (x * x + y * y + z * z).sqrt();
-    // P_pli V ⊙ ŝ = (−VP) · ŝ = VP · (−ŝ), with −ŝ folded.
-    let minus_s = b.vec3([-x / len, -y / len, -z / len]);
-    let cosine = b.dot(vp, minus_s);
-    let cutoff = b.scalar(light.cos_cutoff());
-    let inside = b.binary(Binary::GreaterEqual, cosine, cutoff);
-    let exponent = b.scalar(light.spot_exponent);
-    let zero = b.scalar(0.0);
-    // Inside the cone the cosine is at least cos(cutoff) ≥ 0, and glpow's
-    // own `x > 0` test covers the edge, so no clamp is needed.
-    let power = gl_pow(b, cosine, exponent);
-    Some(b.select(inside, power, zero))
 }
 
 /// `x^s` for `x ≥ 0`, with GL's `0^0 = 1` and `0^s = 0` for `s > 0`.
-fn gl_pow(b: &mut Builder, x: Handle, s: Handle) -> Handle {
+fn gl_pow(b: &mut Builder, x: Handle, s: Term) -> Handle {
     let one = b.scalar(1.0);
     let zero = b.scalar(0.0);
-    if let Some(c) = b.as_const(s) {
-        if c.is_all(0.0) {
-            return one;
-        }
+    if s.is_known_zero(1) {
+        return one;
     }
     let positive = b.binary(Binary::Greater, x, zero);
-    let power = b.binary(Binary::Pow, x, s);
+    let power = b.binary(Binary::Pow, x, s.h);
     let power = b.select(positive, power, zero);
-    if b.as_const(s).is_some() {
+    if s.known.is_some() {
         return power;
     }
-    // A shininess that differs by face may be 0 for one of them.
-    let flat = b.binary(Binary::LessEqual, s, zero);
+    // An exponent not known here (a parameter, or a face-dependent one)
+    // may be 0.
+    let flat = b.binary(Binary::LessEqual, s.h, zero);
     b.select(flat, one, power)
 }
 
@@ -327,6 +542,6 @@ fn scaled(b: &mut Builder, v: Handle) -> (Handle, Handle) {
 fn zero_if_zero(b: &mut Builder, m: Handle, unit: Handle) -> Handle {
     let zero = b.scalar(0.0);
     let nonzero = b.binary(Binary::Greater, m, zero);
-    let zero3 = b.push(Expr::Const(Const::vector([0.0; 4], 3)));
+    let zero3 = b.vec3([0.0; 3]);
     b.select(nonzero, unit, zero3)
 }

@@ -9,6 +9,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
+use lightc::lighting::Specialize;
 use lightc::{Compiled, Face, GlslVersion, Options, Precision, SpirvOptions, Stage};
 
 #[derive(Parser, Debug)]
@@ -43,6 +44,10 @@ enum Command {
         /// Negate clip-space y in SPIR-V, for Vulkan with a positive viewport height.
         #[arg(long)]
         spirv_flip_y: bool,
+        /// Build the general shader: every term of every light, nothing
+        /// folded (the baseline that specialisation is measured against).
+        #[arg(long)]
+        everything_on: bool,
     },
     /// Check a spec and print a one-line summary.
     Check {
@@ -53,6 +58,16 @@ enum Command {
     Ir {
         /// The spec file (RON).
         spec: PathBuf,
+        /// Print the general, unspecialised IR.
+        #[arg(long)]
+        everything_on: bool,
+    },
+    /// Print each spec's SPIR-V instruction count, specialised and with
+    /// everything on, and their ratio.
+    Stats {
+        /// The spec files (RON).
+        #[arg(required = true)]
+        specs: Vec<PathBuf>,
     },
     /// Evaluate the lighting at samples, one `r,g,b,a` line per sample.
     Eval {
@@ -109,6 +124,14 @@ enum Evaluator {
 enum PrintPrecision {
     F32,
     F64,
+}
+
+fn specialize(everything_on: bool) -> Specialize {
+    if everything_on {
+        Specialize::None
+    } else {
+        Specialize::Full
+    }
 }
 
 fn parse_glsl_version(s: &str) -> Result<GlslVersion, String> {
@@ -195,6 +218,7 @@ fn run(command: Command) -> Result<(), Failure> {
             stage,
             output,
             spirv_flip_y,
+            everything_on,
         } => {
             if target != Target::Glsl && stage.is_some() {
                 return Err(Failure::usage("--stage applies only to --target glsl"));
@@ -203,6 +227,7 @@ fn run(command: Command) -> Result<(), Failure> {
                 spirv: SpirvOptions {
                     flip_y: spirv_flip_y,
                 },
+                specialize: specialize(everything_on),
             };
             let compiled = compile(&spec, &options)?;
             let emit = |bytes: Vec<u8>, path: Option<&Path>| match path {
@@ -268,8 +293,46 @@ fn run(command: Command) -> Result<(), Failure> {
             );
             write_stdout(line.as_bytes())
         }
-        Command::Ir { spec } => {
-            let compiled = compile(&spec, &Options::default())?;
+        Command::Stats { specs } => {
+            let mut out = String::from(
+                "| spec | code, specialised | code, everything on | ratio | module, specialised | module, everything on | ratio |\n\
+                 |---|---:|---:|---:|---:|---:|---:|\n",
+            );
+            for spec in specs {
+                let count = |specialize| -> Result<lightc::emit::SpirvCounts, Failure> {
+                    let options = Options {
+                        specialize,
+                        ..Options::default()
+                    };
+                    Ok(lightc::emit::spirv_counts(&compile(&spec, &options)?.spirv()?))
+                };
+                let (ours, all) = (count(Specialize::Full)?, count(Specialize::None)?);
+                let name = spec.file_name().map_or_else(
+                    || spec.display().to_string(),
+                    |n| n.to_string_lossy().into_owned(),
+                );
+                let ratio = |a: usize, b: usize| a as f64 / b as f64;
+                out.push_str(&format!(
+                    "| {name} | {} | {} | {:.2} | {} | {} | {:.2} |\n",
+                    ours.code,
+                    all.code,
+                    ratio(ours.code, all.code),
+                    ours.total,
+                    all.total,
+                    ratio(ours.total, all.total),
+                ));
+            }
+            write_stdout(out.as_bytes())
+        }
+        Command::Ir {
+            spec,
+            everything_on,
+        } => {
+            let options = Options {
+                specialize: specialize(everything_on),
+                ..Options::default()
+            };
+            let compiled = compile(&spec, &options)?;
             write_stdout(compiled.ir_text().as_bytes())
         }
         Command::Eval {

@@ -8,6 +8,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use lightc::lighting::Specialize;
 use lightc::{Compiled, GlslVersion, Options, Shading, SpirvOptions, Stage};
 
 const SKIP_VAR: &str = "LIGHTC_SKIP_EXTERNAL_VALIDATORS";
@@ -20,21 +21,32 @@ const GLSL_VERSIONS: [GlslVersion; 3] = [
     GlslVersion::Desktop(450),
 ];
 
-/// Every spec, in each shading frequency, compiled.
+/// Every spec, in each shading frequency, compiled three ways: specialised,
+/// everything on, and with every parameter dynamic.
 fn all_variants() -> Vec<(String, Compiled)> {
     let mut out = Vec::new();
     for path in lightc_tests::spec_paths() {
         let scene = lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        let stem = path.file_stem().unwrap().to_string_lossy().into_owned();
         for shading in [Shading::PerVertex, Shading::PerFragment] {
             let scene = lightc::Scene {
                 shading,
                 ..scene.clone()
             };
-            let name = format!(
-                "{}-{shading:?}",
-                path.file_stem().unwrap().to_string_lossy()
-            );
-            out.push((name, lightc::compile(&scene, &Options::default()).unwrap()));
+            let mut dynamic = scene.clone();
+            dynamic.dynamic = lightc_tests::random::all_params(&scene);
+            for (variant, scene, specialize) in [
+                ("specialised", &scene, Specialize::Full),
+                ("everything-on", &scene, Specialize::None),
+                ("all-dynamic", &dynamic, Specialize::Full),
+            ] {
+                let options = Options {
+                    specialize,
+                    ..Options::default()
+                };
+                let name = format!("{stem}-{shading:?}-{variant}");
+                out.push((name, lightc::compile(scene, &options).unwrap()));
+            }
         }
     }
     out

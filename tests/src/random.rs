@@ -8,6 +8,7 @@
 //! model-view, 1 to 8 lights). [`Coverage`] records which features a set of
 //! scenes reached, so a test can assert that none was missed.
 
+use lightc::spec::{LightField, MaterialField, Param, Side};
 use lightc::{Light, Material, Model, Scene, Shading};
 
 /// A seed whose first 500 scenes are known (by this module's tests) to reach
@@ -87,6 +88,7 @@ pub fn scene(rng: &mut Rng) -> Scene {
     let two_side = rng.chance(0.5);
     let light_count = 1 + rng.below(8);
     Scene {
+        dynamic: Vec::new(),
         shading: rng.pick(&[Shading::PerVertex, Shading::PerFragment]),
         model: rng.pick(&[Model::BlinnPhong, Model::Phong, Model::Lambert]),
         local_viewer: rng.chance(0.5),
@@ -594,4 +596,42 @@ mod tests {
         }
         assert_eq!(coverage.missing(), Vec::<&str>::new(), "{coverage:#?}");
     }
+}
+
+/// Every parameter a scene could make dynamic.
+pub fn all_params(scene: &Scene) -> Vec<Param> {
+    let mut out = vec![Param::SceneAmbient];
+    let sides: &[Side] = if scene.back.is_some() {
+        &[Side::Front, Side::Back]
+    } else {
+        &[Side::Front]
+    };
+    for &side in sides {
+        for field in [
+            MaterialField::Ambient,
+            MaterialField::Diffuse,
+            MaterialField::Specular,
+            MaterialField::Emission,
+            MaterialField::Shininess,
+        ] {
+            out.push(Param::Material(side, field));
+        }
+    }
+    for index in 0..scene.lights.len() {
+        for field in [
+            LightField::Position,
+            LightField::Ambient,
+            LightField::Diffuse,
+            LightField::Specular,
+            LightField::SpotDirection,
+            LightField::SpotExponent,
+            LightField::SpotCutoff,
+            LightField::ConstantAttenuation,
+            LightField::LinearAttenuation,
+            LightField::QuadraticAttenuation,
+        ] {
+            out.push(Param::Light(index, field));
+        }
+    }
+    out
 }

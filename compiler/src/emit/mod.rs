@@ -164,6 +164,42 @@ pub fn spirv(lowered: &Lowered, options: SpirvOptions) -> Result<Vec<u32>, EmitE
     )?)
 }
 
+/// Instruction counts of a SPIR-V module.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SpirvCounts {
+    /// Every instruction after the header: capabilities, types, constants,
+    /// decorations, variables and code.
+    pub total: usize,
+    /// The instructions inside functions (`OpFunction` to `OpFunctionEnd`):
+    /// the code that runs per vertex and per fragment.
+    pub code: usize,
+}
+
+/// Counts a SPIR-V module's instructions.
+///
+/// Each instruction's first word holds its length in words in the high 16
+/// bits and its opcode in the low 16; a malformed length ends the count
+/// rather than looping.
+pub fn spirv_counts(words: &[u32]) -> SpirvCounts {
+    const OP_FUNCTION: u32 = 54;
+    const OP_FUNCTION_END: u32 = 56;
+    let mut at = 5; // the header: magic, version, generator, bound, schema
+    let mut counts = SpirvCounts { total: 0, code: 0 };
+    let mut in_function = false;
+    while at < words.len() {
+        let (length, opcode) = ((words[at] >> 16) as usize, words[at] & 0xffff);
+        if length == 0 {
+            break;
+        }
+        in_function |= opcode == OP_FUNCTION;
+        counts.total += 1;
+        counts.code += usize::from(in_function);
+        in_function &= opcode != OP_FUNCTION_END;
+        at += length;
+    }
+    counts
+}
+
 /// The disassembly of SPIR-V words, one instruction a line.
 pub fn spirv_disassemble(words: &[u32]) -> Result<String, EmitError> {
     let module =

@@ -29,7 +29,7 @@ pub struct Env<R: Real> {
 }
 
 /// Uniform values, column-major.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Uniforms<R: Real> {
     /// Object → eye.
     pub model_view: [[R; 4]; 4],
@@ -37,19 +37,27 @@ pub struct Uniforms<R: Real> {
     pub projection: [[R; 4]; 4],
     /// Inverse transpose of the model-view's upper 3×3.
     pub normal_matrix: [[R; 3]; 3],
+    /// The runtime parameters, indexed like `Program::params`; components
+    /// past a parameter's width are ignored.
+    pub params: Vec<[R; 4]>,
 }
 
 impl Uniforms<f64> {
-    /// Uniforms for a model-view matrix, with its normal matrix and an
-    /// identity projection.
-    pub fn for_model_view(model_view: [[f64; 4]; 4]) -> Uniforms<f64> {
-        let mv = glam::DMat4::from_cols_array_2d(&model_view);
-        let nm = glam::DMat3::from_mat4(mv).inverse().transpose();
+    /// Uniforms for a model-view matrix, with its normal matrix, an
+    /// identity projection and the given parameter values.
+    pub fn for_model_view(model_view: [[f64; 4]; 4], params: Vec<[f64; 4]>) -> Uniforms<f64> {
         Uniforms {
             model_view,
             projection: crate::spec::IDENTITY,
-            normal_matrix: nm.to_cols_array_2d(),
+            normal_matrix: normal_matrix(model_view),
+            params,
         }
+    }
+
+    /// Replaces the model-view matrix, recomputing the normal matrix.
+    pub fn set_model_view(&mut self, model_view: [[f64; 4]; 4]) {
+        self.model_view = model_view;
+        self.normal_matrix = normal_matrix(model_view);
     }
 
     /// The same values rounded to another precision.
@@ -58,8 +66,18 @@ impl Uniforms<f64> {
             model_view: self.model_view.map(|c| c.map(R::of)),
             projection: self.projection.map(|c| c.map(R::of)),
             normal_matrix: self.normal_matrix.map(|c| c.map(R::of)),
+            params: self.params.iter().map(|p| p.map(R::of)).collect(),
         }
     }
+}
+
+/// The inverse transpose of a model-view's upper 3×3, column-major.
+pub fn normal_matrix(model_view: [[f64; 4]; 4]) -> [[f64; 3]; 3] {
+    let mv = glam::DMat4::from_cols_array_2d(&model_view);
+    glam::DMat3::from_mat4(mv)
+        .inverse()
+        .transpose()
+        .to_cols_array_2d()
 }
 
 /// Evaluates every node and returns the whole arena's values.
@@ -81,6 +99,9 @@ pub fn eval_all<R: Real>(
             Expr::Uniform(Uniform::ModelView) => Value::mat4(env.uniforms.model_view),
             Expr::Uniform(Uniform::Projection) => Value::mat4(env.uniforms.projection),
             Expr::Uniform(Uniform::NormalMatrix) => Value::mat3(env.uniforms.normal_matrix),
+            Expr::Uniform(Uniform::Param { index, width }) => {
+                Value::Float(env.uniforms.params[index as usize], width)
+            }
             Expr::Varying(inner) => varyings
                 .iter()
                 .find(|(h, _)| h.index() == i)
@@ -227,5 +248,6 @@ fn binary<R: Real>(op: Binary, ty: Type, a: &Value<R>, b: &Value<R>) -> Value<R>
         Binary::LessEqual => Bool(x[0] <= y[0]),
         Binary::Greater => Bool(x[0] > y[0]),
         Binary::GreaterEqual => Bool(x[0] >= y[0]),
+        Binary::Equal => Bool(x[0] == y[0]),
     }
 }

@@ -9,7 +9,7 @@
 //! - an operation whose operands are all constants is evaluated, in f64,
 //!   by [`interp::apply`], the interpreter's own semantics;
 //! - `x + 0`, `x - 0`, `x * 1`, `x / 1`, `pow(x, 1)`, `max(x, x)`,
-//!   `min(x, x)`, `--x` are `x`; `x * 0` is `0`;
+//!   `min(x, x)`, `--x` are `x`; `x * 0` is `0`; `dot(v, ±e_i)` is `±v[i]`;
 //! - a select on a constant condition is its branch; a select of two equal
 //!   values is that value;
 //! - an operation on constants and selects-of-constants that share one
@@ -100,9 +100,10 @@ impl Builder {
     }
 
     /// Finishes the program, dropping nodes neither result needs.
-    pub fn finish(self, position: Handle, color: Handle) -> Program {
+    pub fn finish(self, position: Handle, color: Handle, params: Vec<super::ParamDecl>) -> Program {
         let mut program = Program {
             nodes: self.nodes,
+            params,
             position,
             color,
         };
@@ -180,6 +181,14 @@ impl Builder {
                     Binary::Div if is(self, b, 1.0) && same(a) => return Some(a),
                     Binary::Pow if is(self, b, 1.0) => return Some(a),
                     Binary::Max | Binary::Min if a == b => return Some(a),
+                    Binary::Dot => {
+                        if let Some(h) = self
+                            .dot_with_axis(a, b)
+                            .or_else(|| self.dot_with_axis(b, a))
+                        {
+                            return Some(h);
+                        }
+                    }
                     _ => {}
                 }
                 if let Some(h) = self.distribute_select(expr) {
@@ -228,6 +237,27 @@ impl Builder {
             }
         }
         Some(self.intern(Expr::Const(c)))
+    }
+
+    /// `dot(v, ±e_i)` → `±v[i]`: exact, since the other products are `0`.
+    fn dot_with_axis(&mut self, v: Handle, axis: Handle) -> Option<Handle> {
+        let Const::Float { value, n } = self.as_const(axis)? else {
+            return None;
+        };
+        let value = &value[..n as usize];
+        let nonzero: Vec<usize> = (0..value.len()).filter(|&i| value[i] != 0.0).collect();
+        let &[i] = nonzero.as_slice() else {
+            return None;
+        };
+        let component = match value[i] {
+            1.0 => self.swizzle(v, &[i as u8]),
+            -1.0 => {
+                let c = self.swizzle(v, &[i as u8]);
+                self.push(Expr::Unary(Unary::Neg, c))
+            }
+            _ => return None,
+        };
+        Some(component)
     }
 
     /// `op(select(c, k1, k2), k3)` → `select(c, op(k1, k3), op(k2, k3))`, and

@@ -240,6 +240,14 @@ pub enum Uniform {
     Projection,
     /// The inverse transpose of the model-view's upper 3×3, `mat3x3<f32>`.
     NormalMatrix,
+    /// Runtime parameter `index` of [`Program::params`], a float scalar or
+    /// vector of `width` components.
+    Param {
+        /// The index into [`Program::params`].
+        index: u16,
+        /// 1 for a scalar, else the vector width.
+        width: u8,
+    },
 }
 
 impl Uniform {
@@ -248,15 +256,18 @@ impl Uniform {
         match self {
             Uniform::ModelView | Uniform::Projection => Type::MAT4,
             Uniform::NormalMatrix => Type::MAT3,
+            Uniform::Param { width, .. } => Type::float(width),
         }
     }
 
-    /// The uniform's name in the shader ABI.
-    pub fn name(self) -> &'static str {
+    /// The name of a transform uniform in the shader ABI; parameters are
+    /// named by their [`ParamDecl`].
+    pub fn name(self) -> Option<&'static str> {
         match self {
-            Uniform::ModelView => "model_view",
-            Uniform::Projection => "projection",
-            Uniform::NormalMatrix => "normal_matrix",
+            Uniform::ModelView => Some("model_view"),
+            Uniform::Projection => Some("projection"),
+            Uniform::NormalMatrix => Some("normal_matrix"),
+            Uniform::Param { .. } => None,
         }
     }
 }
@@ -306,6 +317,8 @@ pub enum Binary {
     Greater,
     /// `a >= b` of two scalars.
     GreaterEqual,
+    /// `a == b` of two scalars.
+    Equal,
 }
 
 impl Binary {
@@ -313,7 +326,11 @@ impl Binary {
     pub fn is_comparison(self) -> bool {
         matches!(
             self,
-            Binary::Less | Binary::LessEqual | Binary::Greater | Binary::GreaterEqual
+            Binary::Less
+                | Binary::LessEqual
+                | Binary::Greater
+                | Binary::GreaterEqual
+                | Binary::Equal
         )
     }
 }
@@ -395,11 +412,22 @@ pub enum Stage {
     Fragment,
 }
 
+/// A runtime parameter: a uniform the application sets.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct ParamDecl {
+    /// An identifier for it in generated code, e.g. `lights_0_position`.
+    pub ident: String,
+    /// 1 for a scalar, else the vector width.
+    pub width: u8,
+}
+
 /// A lighting program: the arena and its two results.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Program {
     /// The arena, in topological order.
     pub nodes: Vec<Node>,
+    /// The runtime parameters that [`Uniform::Param`] indexes, in uniform-block order.
+    pub params: Vec<ParamDecl>,
     /// The clip-space position, `vec4<f32>`, vertex stage.
     pub position: Handle,
     /// The fragment colour, `vec4<f32>`.

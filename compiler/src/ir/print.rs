@@ -12,7 +12,7 @@
 
 use std::fmt::{self, Write};
 
-use super::{Binary, Builtin, Const, Expr, Input, Program, Stage, Unary};
+use super::{Binary, Builtin, Const, Expr, Input, Program, Stage, Unary, Uniform};
 
 impl fmt::Display for Const {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -39,7 +39,11 @@ fn op_name(expr: &Expr) -> String {
         Expr::Input(Input::Position) => "input position".into(),
         Expr::Input(Input::Normal) => "input normal".into(),
         Expr::Builtin(Builtin::FrontFacing) => "builtin front_facing".into(),
-        Expr::Uniform(u) => format!("uniform {}", u.name()),
+        Expr::Uniform(u) => match (u.name(), u) {
+            (Some(name), _) => format!("uniform {name}"),
+            (None, Uniform::Param { index, .. }) => format!("uniform param{index}"),
+            (None, _) => unreachable!("only parameters are unnamed"),
+        },
         Expr::Varying(_) => "varying".into(),
         Expr::Compose(_) => "compose".into(),
         Expr::Splat(_, n) => format!("splat{n}"),
@@ -72,6 +76,7 @@ fn op_name(expr: &Expr) -> String {
             Binary::LessEqual => "le",
             Binary::Greater => "gt",
             Binary::GreaterEqual => "ge",
+            Binary::Equal => "eq",
         }
         .into(),
         Expr::Clamp(..) => "clamp".into(),
@@ -83,6 +88,10 @@ impl fmt::Display for Program {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let stages = self.stages();
         writeln!(f, "; lightc IR, {} nodes", self.nodes.len())?;
+        for (index, param) in self.params.iter().enumerate() {
+            let ty = super::Type::float(param.width);
+            writeln!(f, "param{index}: {ty} = {}", param.ident)?;
+        }
         for (i, node) in self.nodes.iter().enumerate() {
             let stage = match stages[i] {
                 Stage::Any => "  ",

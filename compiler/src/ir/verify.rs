@@ -63,7 +63,19 @@ impl Program {
                 }
                 Expr::Input(_) => Type::VEC3,
                 Expr::Builtin(_) => Type::BOOL,
-                Expr::Uniform(u) => u.ty(),
+                Expr::Uniform(u) => {
+                    if let super::Uniform::Param { index, width } = *u {
+                        match self.params.get(index as usize) {
+                            Some(decl) if decl.width == width => {}
+                            _ => {
+                                return fail(format!(
+                                    "parameter {index} is not declared with width {width}"
+                                ));
+                            }
+                        }
+                    }
+                    u.ty()
+                }
                 Expr::Varying(h) => {
                     if stages[h.index()] == Stage::Fragment {
                         return fail("varying of a fragment value".into());
@@ -178,8 +190,10 @@ fn binary_type(op: Binary, a: Type, b: Type) -> Option<Type> {
         Binary::Div => (float && (a == b || b.width() == Some(1))).then_some(a),
         Binary::Dot => (float && a == b && a.width() > Some(1)).then_some(Type::F32),
         Binary::Reflect => (float && a == b && a.width() > Some(1)).then_some(a),
-        Binary::Less | Binary::LessEqual | Binary::Greater | Binary::GreaterEqual => {
-            (a == Type::F32 && b == Type::F32).then_some(Type::BOOL)
-        }
+        Binary::Less
+        | Binary::LessEqual
+        | Binary::Greater
+        | Binary::GreaterEqual
+        | Binary::Equal => (a == Type::F32 && b == Type::F32).then_some(Type::BOOL),
     }
 }

@@ -52,7 +52,8 @@ pub const TRANSFORMS_VAR: &str = "transforms";
 pub const TRANSFORMS_GROUP: u32 = 0;
 /// The uniform block's binding.
 pub const TRANSFORMS_BINDING: u32 = 0;
-/// The uniform block's size in bytes.
+/// The size in bytes of the block's transforms; runtime parameters follow
+/// them (see [`uniform_layout`]).
 pub const TRANSFORMS_SIZE: u32 = 176;
 /// The uniforms in block order, with their byte offsets.
 pub const TRANSFORMS_MEMBERS: [(Uniform, u32); 3] = [
@@ -61,8 +62,12 @@ pub const TRANSFORMS_MEMBERS: [(Uniform, u32); 3] = [
     (Uniform::NormalMatrix, 128),
 ];
 
-/// The member index of a uniform in `Transforms`.
+/// The member index of a uniform in `Transforms`: the three transforms,
+/// then the parameters in order.
 pub fn member_index(u: Uniform) -> u32 {
+    if let Uniform::Param { index, .. } = u {
+        return TRANSFORMS_MEMBERS.len() as u32 + u32::from(index);
+    }
     TRANSFORMS_MEMBERS
         .iter()
         .position(|&(m, _)| m == u)
@@ -101,28 +106,86 @@ pub fn color_binding() -> Binding {
     attribute_binding(0)
 }
 
-/// Matrix types `add_transforms` needs.
-pub(super) struct AbiTypes {
-    pub mat3: Handle<naga::Type>,
-    pub mat4: Handle<naga::Type>,
+/// One member of the uniform block.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UniformMember {
+    /// The member's name in the shader (`model_view`, `lights_0_position`).
+    pub name: String,
+    /// What it holds.
+    pub uniform: Uniform,
+    /// Its byte offset in WGSL's uniform-buffer layout.
+    pub offset: u32,
+    /// Its size in bytes (a `mat3x3<f32>` is three 16-byte columns: 48).
+    pub size: u32,
 }
 
-/// Declares the `Transforms` uniform block.
-pub(super) fn add_transforms(
-    module: &mut Module,
-    types: &AbiTypes,
-) -> Handle<naga::GlobalVariable> {
-    let members = TRANSFORMS_MEMBERS
+/// The uniform block's layout: the transforms, then each runtime parameter.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UniformLayout {
+    /// The members in block order.
+    pub members: Vec<UniformMember>,
+    /// The block's size in bytes, a multiple of 16.
+    pub size: u32,
+}
+
+/// Lays out the uniform block for these parameters, by WGSL's rules for
+/// the uniform address space: `f32` aligns to 4, `vec3<f32>` and
+/// `vec4<f32>` to 16 (a `vec3` is 12 bytes, so a following `f32` may sit
+/// in its last 4), and the struct to 16.
+pub fn uniform_layout(params: &[crate::ir::ParamDecl]) -> UniformLayout {
+    let mut members: Vec<UniformMember> = TRANSFORMS_MEMBERS
         .iter()
-        .map(|&(u, offset)| StructMember {
-            name: Some(u.name().into()),
-            ty: if u == Uniform::NormalMatrix {
-                types.mat3
-            } else {
-                types.mat4
-            },
-            binding: None,
+        .map(|&(uniform, offset)| UniformMember {
+            name: uniform.name().expect("transforms are named").into(),
+            uniform,
             offset,
+            size: if uniform == Uniform::NormalMatrix {
+                48
+            } else {
+                64
+            },
+        })
+        .collect();
+    let mut end = TRANSFORMS_SIZE;
+    for (index, param) in params.iter().enumerate() {
+        let (size, align) = match param.width {
+            1 => (4, 4),
+            2 => (8, 8),
+            3 => (12, 16),
+            _ => (16, 16),
+        };
+        let offset = end.div_ceil(align) * align;
+        members.push(UniformMember {
+            name: param.ident.clone(),
+            uniform: Uniform::Param {
+                index: index as u16,
+                width: param.width,
+            },
+            offset,
+            size,
+        });
+        end = offset + size;
+    }
+    UniformLayout {
+        members,
+        size: end.div_ceil(16) * 16,
+    }
+}
+
+/// Declares the `Transforms` uniform block with this layout.
+pub(super) fn add_uniforms(
+    module: &mut Module,
+    layout: &UniformLayout,
+    type_of: impl Fn(crate::ir::Type) -> Handle<naga::Type>,
+) -> Handle<naga::GlobalVariable> {
+    let members = layout
+        .members
+        .iter()
+        .map(|m| StructMember {
+            name: Some(m.name.clone()),
+            ty: type_of(m.uniform.ty()),
+            binding: None,
+            offset: m.offset,
         })
         .collect();
     let ty = module.types.insert(
@@ -130,7 +193,7 @@ pub(super) fn add_transforms(
             name: Some(TRANSFORMS.into()),
             inner: TypeInner::Struct {
                 members,
-                span: TRANSFORMS_SIZE,
+                span: layout.size,
             },
         },
         Span::UNDEFINED,

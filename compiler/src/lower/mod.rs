@@ -38,6 +38,8 @@ pub struct Lowered {
     pub module: Module,
     /// `naga::valid::Validator::validate`'s result for it.
     pub info: naga::valid::ModuleInfo,
+    /// The uniform block's layout.
+    pub layout: abi::UniformLayout,
 }
 
 /// Lowers a verified program and validates the result with naga.
@@ -51,7 +53,12 @@ pub fn lower(program: &Program) -> Result<Lowered, LowerError> {
     let info = validator
         .validate(&module)
         .map_err(|e| LowerError::Validation(format!("{:?}", e.into_inner())))?;
-    Ok(Lowered { module, info })
+    let layout = abi::uniform_layout(&program.params);
+    Ok(Lowered {
+        module,
+        info,
+        layout,
+    })
 }
 
 struct Types {
@@ -111,7 +118,8 @@ fn vector_size(n: usize) -> VectorSize {
 fn build_module(program: &Program) -> Module {
     let mut module = Module::default();
     let types = Types::new(&mut module);
-    let transforms = abi::add_transforms(&mut module, &types_for_abi(&types));
+    let layout = abi::uniform_layout(&program.params);
+    let transforms = abi::add_uniforms(&mut module, &layout, |ty| types.of(ty));
     let stages = program.stages();
     let varyings = program.varyings();
     let uses_facing = program.uses(&Expr::Builtin(Builtin::FrontFacing));
@@ -239,13 +247,6 @@ fn build_module(program: &Program) -> Module {
         });
     }
     module
-}
-
-fn types_for_abi(types: &Types) -> abi::AbiTypes {
-    abi::AbiTypes {
-        mat3: types.mat3,
-        mat4: types.mat4,
-    }
 }
 
 /// Lowers the nodes of one stage into one naga function.
@@ -470,6 +471,7 @@ impl<'a> FunctionLowerer<'a> {
                     Binary::LessEqual => binary(B::LessEqual),
                     Binary::Greater => binary(B::Greater),
                     Binary::GreaterEqual => binary(B::GreaterEqual),
+                    Binary::Equal => binary(B::Equal),
                     Binary::Max => math(MathFunction::Max),
                     Binary::Min => math(MathFunction::Min),
                     Binary::Pow => math(MathFunction::Pow),

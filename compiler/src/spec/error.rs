@@ -43,6 +43,8 @@ pub enum SpecErrorKind {
     ZeroSpotDirection,
     /// A directional light whose direction (`position.xyz`) is zero.
     ZeroDirection,
+    /// A `dynamic` entry that names no parameter of this scene.
+    UnknownParam,
 }
 
 /// The source line shown under a diagnostic, and where the caret goes on it.

@@ -7,12 +7,14 @@
 mod check;
 mod error;
 mod locate;
+mod param;
 mod parse;
 mod raw;
 mod schema;
 
 pub use check::check;
 pub use error::{SpecError, SpecErrorKind};
+pub use param::{LightField, MaterialField, Param, Side};
 pub use parse::{load, parse};
 pub use raw::{RawLight, RawMaterial, RawScene};
 
@@ -159,6 +161,9 @@ pub struct Scene {
     pub back: Option<Material>,
     /// The lights, at most [`MAX_LIGHTS`].
     pub lights: Vec<Light>,
+    /// The runtime parameters, sorted and without repeats: these fields
+    /// become uniforms, and the values above are their initial values.
+    pub dynamic: Vec<Param>,
 }
 
 /// The most lights one scene may have.
@@ -190,6 +195,7 @@ impl Default for Scene {
             front: Material::default(),
             back: None,
             lights: vec![Light::gl_default(0)],
+            dynamic: Vec::new(),
         }
     }
 }
@@ -198,6 +204,11 @@ impl Scene {
     /// The material lighting back faces: `back`, or `front` when there is none.
     pub fn back_material(&self) -> &Material {
         self.back.as_ref().unwrap_or(&self.front)
+    }
+
+    /// Whether a field is a runtime parameter.
+    pub fn is_dynamic(&self, param: Param) -> bool {
+        self.dynamic.binary_search(&param).is_ok()
     }
 }
 

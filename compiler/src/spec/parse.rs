@@ -10,7 +10,7 @@ use super::error::{SpecError, SpecErrorKind as Kind};
 use super::locate::{self, Locations, TokenKind};
 use super::raw::{RawLight, RawMaterial, RawScene};
 use super::schema::{self, Shape};
-use super::{Light, Material, Scene};
+use super::{Light, Material, Param, Scene};
 
 /// Parses, resolves and checks a spec from its bytes.
 ///
@@ -43,7 +43,11 @@ pub fn parse(source: &[u8], file_name: &str) -> Result<Scene, SpecError> {
     let raw: RawScene = options
         .from_str(text)
         .map_err(|err| from_ron(&err, text, &locations, file_name))?;
-    let scene = resolve(raw);
+    let dynamic = raw.dynamic.clone();
+    let mut scene = resolve(raw);
+    if let Some(paths) = dynamic {
+        scene.dynamic = resolve_dynamic(&paths, &scene, text, &locations, file_name)?;
+    }
     check::check_source(
         &scene,
         Some(&Source {
@@ -83,6 +87,7 @@ fn resolve(raw: RawScene) -> Scene {
         model_view: raw.model_view.unwrap_or(defaults.model_view),
         front: raw.front.map_or_else(Material::default, material),
         back: raw.back.map(material),
+        dynamic: Vec::new(),
         lights: match raw.lights {
             Some(lights) => lights
                 .into_iter()
@@ -92,6 +97,35 @@ fn resolve(raw: RawScene) -> Scene {
             None => defaults.lights,
         },
     }
+}
+
+/// Turns the `dynamic` paths into parameters, sorted and without repeats.
+fn resolve_dynamic(
+    paths: &[String],
+    scene: &Scene,
+    text: &str,
+    locations: &Locations,
+    file_name: &str,
+) -> Result<Vec<Param>, SpecError> {
+    let mut params = Vec::new();
+    for (index, path) in paths.iter().enumerate() {
+        match Param::parse_path(path, scene.lights.len(), scene.back.is_some()) {
+            Ok(found) => params.extend(found),
+            Err(message) => {
+                let field = format!("dynamic[{index}]");
+                let error = SpecError::new(Kind::UnknownParam, file_name, message)
+                    .in_field(Some(field.as_str()))
+                    .allowing(super::param::ALLOWED_PATHS);
+                return Err(match locations.span_of(&field) {
+                    Some(span) => error.at(text, span),
+                    None => error,
+                });
+            }
+        }
+    }
+    params.sort();
+    params.dedup();
+    Ok(params)
 }
 
 fn material(raw: RawMaterial) -> Material {

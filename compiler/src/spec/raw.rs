@@ -31,6 +31,8 @@ pub struct RawScene {
     pub back: Option<RawMaterial>,
     /// The lights.
     pub lights: Option<Vec<RawLight>>,
+    /// Field paths of the runtime parameters.
+    pub dynamic: Option<Vec<String>>,
 }
 
 /// A material as written.

@@ -30,6 +30,10 @@ pub(crate) enum Shape {
     Matrix,
     /// One column of `model_view`.
     Column,
+    /// `dynamic`: a list of parameter paths.
+    Params,
+    /// One element of `dynamic`.
+    ParamPath,
     /// One number; `range` says which values are allowed.
     Number { range: Range },
 }
@@ -94,6 +98,8 @@ impl Shape {
             Shape::Direction => "a direction",
             Shape::Matrix => "a matrix",
             Shape::Column => "a matrix column",
+            Shape::Params => "a list of parameter paths",
+            Shape::ParamPath => "a parameter path",
             Shape::Number { .. } => "a number",
         }
     }
@@ -114,6 +120,8 @@ impl Shape {
             Shape::Direction => "3 numbers `(x, y, z)`".into(),
             Shape::Matrix => "4 columns of 4 numbers `((x, x, x, 0), (y, y, y, 0), (z, z, z, 0), (t, t, t, 1))`".into(),
             Shape::Column => "4 numbers `(a, b, c, d)`".into(),
+            Shape::Params => "a list of field paths `[\"lights[0].position\", \"front.shininess\"]`".into(),
+            Shape::ParamPath => format!("a string naming {}", super::param::ALLOWED_PATHS),
             Shape::Number { range: Range::Any } => "a number, such as `1.0`".into(),
             Shape::Number { range } => format!("a number, {}", range.allowed()),
         }
@@ -177,6 +185,7 @@ fn child(shape: Shape, step: Step<'_>) -> Option<Shape> {
             "front" => Material { none: false },
             "back" => Material { none: true },
             "lights" => Lights,
+            "dynamic" => Params,
             _ => return None,
         },
         (Material { .. }, Step::Field(name)) => match name {
@@ -187,6 +196,7 @@ fn child(shape: Shape, step: Step<'_>) -> Option<Shape> {
             _ => return None,
         },
         (Lights, Step::Index(_)) => Light,
+        (Params, Step::Index(_)) => ParamPath,
         (Light, Step::Field(name)) => match name {
             "position" => Position,
             "ambient" | "diffuse" | "specular" => Colour,

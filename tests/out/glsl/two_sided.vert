@@ -24,7 +24,7 @@ void main() {
     mat3x3 _e8 = _group_0_binding_0_vs.normal_matrix;
     vec4 _e11 = (_e4 * vec4(position, 1.0));
     vec3 _e14 = (_e8 * normal);
-    vec3 _e22 = vec3(0.0);
+    vec3 _e23 = vec3(0.0);
     vec3 _e34 = vec3(1.0);
     vec3 _e36 = vec3(0.57735026);
     float _e38 = max(dot(_e14, _e36), 0.0);
@@ -33,15 +33,15 @@ void main() {
     vec3 _e59 = abs(_e58);
     float _e64 = max(max(_e59.x, _e59.y), _e59.z);
     bool _e65 = (_e64 > 0.0);
-    vec3 _e70 = (_e65 ? normalize((_e58 / vec3((_e65 ? _e64 : 1.0)))) : _e22);
+    vec3 _e70 = (_e65 ? normalize((_e58 / vec3((_e65 ? _e64 : 1.0)))) : _e23);
     float _e72 = max(dot(_e14, _e70), 0.0);
     vec3 _e80 = (_e70 + vec3(0.0, 0.0, 1.0));
     vec3 _e81 = abs(_e80);
     float _e86 = max(max(_e81.x, _e81.y), _e81.z);
     bool _e87 = (_e86 > 0.0);
-    float _e94 = max(dot(_e14, (_e87 ? normalize((_e80 / vec3((_e87 ? _e86 : 1.0)))) : _e22)), 0.0);
+    float _e94 = max(dot(_e14, (_e87 ? normalize((_e80 / vec3((_e87 ? _e86 : 1.0)))) : _e23)), 0.0);
     vec3 _e110 = -(_e14);
-    VertexOutput _tmp_return = VertexOutput((_e6 * _e11), vec4(clamp(((vec3(0.01, 0.01, 0.04) + ((_e38 * vec3(0.1, 0.2, 0.8)) + (((_e38 > 0.0) ? ((_e45 > 0.0) ? pow(_e45, 40.0) : 0.0) : 0.0) * vec3(0.8)))) + ((_e72 * vec3(0.05, 0.1, 0.4)) + (((_e72 > 0.0) ? ((_e94 > 0.0) ? pow(_e94, 40.0) : 0.0) : 0.0) * vec3(0.4)))), _e22, _e34), 1.0), vec4(clamp(((vec3(0.04, 0.02, 0.0) + (max(dot(_e110, _e36), 0.0) * vec3(0.8, 0.4, 0.1))) + (max(dot(_e110, _e70), 0.0) * vec3(0.4, 0.2, 0.05))), _e22, _e34), 0.5));
+    VertexOutput _tmp_return = VertexOutput((_e6 * _e11), vec4(clamp(((vec3(0.01, 0.01, 0.04) + ((_e38 * vec3(0.1, 0.2, 0.8)) + (((_e38 > 0.0) ? ((_e45 > 0.0) ? pow(_e45, 40.0) : 0.0) : 0.0) * vec3(0.8)))) + ((_e72 * vec3(0.05, 0.1, 0.4)) + (((_e72 > 0.0) ? ((_e94 > 0.0) ? pow(_e94, 40.0) : 0.0) : 0.0) * vec3(0.4)))), _e23, _e34), 1.0), vec4(clamp(((vec3(0.04, 0.02, 0.0) + (max(dot(_e110, _e36), 0.0) * vec3(0.8, 0.4, 0.1))) + (max(dot(_e110, _e70), 0.0) * vec3(0.4, 0.2, 0.05))), _e23, _e34), 0.5));
     gl_Position = _tmp_return.clip_position;
     _vs2fs_location0 = _tmp_return.varying0_;
     _vs2fs_location1 = _tmp_return.varying1_;

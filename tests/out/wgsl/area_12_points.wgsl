@@ -34,18 +34,18 @@ fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>)
     let _e27 = max(max(_e22.x, _e22.y), _e22.z);
     let _e28 = (_e27 > 0f);
     let _e33 = select(_e16, normalize((_e21 / vec3(select(1f, _e27, _e28)))), _e28);
-    let _e38 = (vec3<f32>(-0.3f, 2.8f, 2f) - varying0_);
-    let _e39 = abs(_e38);
-    let _e44 = max(max(_e39.x, _e39.y), _e39.z);
-    let _e45 = (_e44 > 0f);
-    let _e48 = (_e38 / vec3(select(1f, _e44, _e45)));
-    let _e49 = length(_e48);
-    let _e52 = select(_e16, (_e48 / vec3(_e49)), _e45);
-    let _e53 = (_e44 * _e49);
-    let _e60 = max(dot(_e17, _e52), 0f);
+    let _e39 = (vec3<f32>(-0.3f, 2.8f, 2f) - varying0_);
+    let _e40 = abs(_e39);
+    let _e45 = max(max(_e40.x, _e40.y), _e40.z);
+    let _e46 = (_e45 > 0f);
+    let _e49 = (_e39 / vec3(select(1f, _e45, _e46)));
+    let _e50 = length(_e49);
+    let _e53 = select(_e16, (_e49 / vec3(_e50)), _e46);
+    let _e54 = (_e45 * _e50);
+    let _e60 = max(dot(_e17, _e53), 0f);
     let _e62 = vec3(0.06666667f);
     let _e65 = vec3(0.041666668f);
-    let _e66 = (_e52 + _e33);
+    let _e66 = (_e53 + _e33);
     let _e67 = abs(_e66);
     let _e72 = max(max(_e67.x, _e67.y), _e67.z);
     let _e73 = (_e72 > 0f);
@@ -204,5 +204,5 @@ fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>)
     let _e633 = max(max(_e628.x, _e628.y), _e628.z);
     let _e634 = (_e633 > 0f);
     let _e641 = max(dot(_e17, select(_e16, normalize((_e627 / vec3(select(1f, _e633, _e634)))), _e634)), 0f);
-    return vec4<f32>(clamp(((((((((((((vec3(0.04f) + ((1f / (1f + (_e53 * (0.02f * _e53)))) * ((_e60 * _e62) + (select(0f, select(0f, pow(_e80, 16f), (_e80 > 0f)), (_e60 > 0f)) * _e65)))) + ((1f / (1f + (_e109 * (0.02f * _e109)))) * ((_e115 * _e62) + (select(0f, select(0f, pow(_e131, 16f), (_e131 > 0f)), (_e115 > 0f)) * _e65)))) + ((1f / (1f + (_e160 * (0.02f * _e160)))) * ((_e166 * _e62) + (select(0f, select(0f, pow(_e182, 16f), (_e182 > 0f)), (_e166 > 0f)) * _e65)))) + ((1f / (1f + (_e211 * (0.02f * _e211)))) * ((_e217 * _e62) + (select(0f, select(0f, pow(_e233, 16f), (_e233 > 0f)), (_e217 > 0f)) * _e65)))) + ((1f / (1f + (_e262 * (0.02f * _e262)))) * ((_e268 * _e62) + (select(0f, select(0f, pow(_e284, 16f), (_e284 > 0f)), (_e268 > 0f)) * _e65)))) + ((1f / (1f + (_e313 * (0.02f * _e313)))) * ((_e319 * _e62) + (select(0f, select(0f, pow(_e335, 16f), (_e335 > 0f)), (_e319 > 0f)) * _e65)))) + ((1f / (1f + (_e364 * (0.02f * _e364)))) * ((_e370 * _e62) + (select(0f, select(0f, pow(_e386, 16f), (_e386 > 0f)), (_e370 > 0f)) * _e65)))) + ((1f / (1f + (_e415 * (0.02f * _e415)))) * ((_e421 * _e62) + (select(0f, select(0f, pow(_e437, 16f), (_e437 > 0f)), (_e421 > 0f)) * _e65)))) + ((1f / (1f + (_e466 * (0.02f * _e466)))) * ((_e472 * _e62) + (select(0f, select(0f, pow(_e488, 16f), (_e488 > 0f)), (_e472 > 0f)) * _e65)))) + ((1f / (1f + (_e517 * (0.02f * _e517)))) * ((_e523 * _e62) + (select(0f, select(0f, pow(_e539, 16f), (_e539 > 0f)), (_e523 > 0f)) * _e65)))) + ((1f / (1f + (_e568 * (0.02f * _e568)))) * ((_e574 * _e62) + (select(0f, select(0f, pow(_e590, 16f), (_e590 > 0f)), (_e574 > 0f)) * _e65)))) + ((1f / (1f + (_e619 * (0.02f * _e619)))) * ((_e625 * _e62) + (select(0f, select(0f, pow(_e641, 16f), (_e641 > 0f)), (_e625 > 0f)) * _e65)))), _e16, vec3(1f)), 1f);
+    return vec4<f32>(clamp(((((((((((((vec3(0.04f) + ((1f / (1f + (_e54 * (0.02f * _e54)))) * ((_e60 * _e62) + (select(0f, select(0f, pow(_e80, 16f), (_e80 > 0f)), (_e60 > 0f)) * _e65)))) + ((1f / (1f + (_e109 * (0.02f * _e109)))) * ((_e115 * _e62) + (select(0f, select(0f, pow(_e131, 16f), (_e131 > 0f)), (_e115 > 0f)) * _e65)))) + ((1f / (1f + (_e160 * (0.02f * _e160)))) * ((_e166 * _e62) + (select(0f, select(0f, pow(_e182, 16f), (_e182 > 0f)), (_e166 > 0f)) * _e65)))) + ((1f / (1f + (_e211 * (0.02f * _e211)))) * ((_e217 * _e62) + (select(0f, select(0f, pow(_e233, 16f), (_e233 > 0f)), (_e217 > 0f)) * _e65)))) + ((1f / (1f + (_e262 * (0.02f * _e262)))) * ((_e268 * _e62) + (select(0f, select(0f, pow(_e284, 16f), (_e284 > 0f)), (_e268 > 0f)) * _e65)))) + ((1f / (1f + (_e313 * (0.02f * _e313)))) * ((_e319 * _e62) + (select(0f, select(0f, pow(_e335, 16f), (_e335 > 0f)), (_e319 > 0f)) * _e65)))) + ((1f / (1f + (_e364 * (0.02f * _e364)))) * ((_e370 * _e62) + (select(0f, select(0f, pow(_e386, 16f), (_e386 > 0f)), (_e370 > 0f)) * _e65)))) + ((1f / (1f + (_e415 * (0.02f * _e415)))) * ((_e421 * _e62) + (select(0f, select(0f, pow(_e437, 16f), (_e437 > 0f)), (_e421 > 0f)) * _e65)))) + ((1f / (1f + (_e466 * (0.02f * _e466)))) * ((_e472 * _e62) + (select(0f, select(0f, pow(_e488, 16f), (_e488 > 0f)), (_e472 > 0f)) * _e65)))) + ((1f / (1f + (_e517 * (0.02f * _e517)))) * ((_e523 * _e62) + (select(0f, select(0f, pow(_e539, 16f), (_e539 > 0f)), (_e523 > 0f)) * _e65)))) + ((1f / (1f + (_e568 * (0.02f * _e568)))) * ((_e574 * _e62) + (select(0f, select(0f, pow(_e590, 16f), (_e590 > 0f)), (_e574 > 0f)) * _e65)))) + ((1f / (1f + (_e619 * (0.02f * _e619)))) * ((_e625 * _e62) + (select(0f, select(0f, pow(_e641, 16f), (_e641 > 0f)), (_e625 > 0f)) * _e65)))), _e16, vec3(1f)), 1f);
 }

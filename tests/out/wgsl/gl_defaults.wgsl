@@ -17,7 +17,7 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
     let _e4 = transforms.model_view;
     let _e6 = transforms.projection;
     let _e8 = transforms.normal_matrix;
-    return VertexOutput((_e6 * (_e4 * vec4<f32>(position, 1f))), vec4<f32>(clamp((vec3(0.04f) + (max(dot((_e8 * normal), vec3<f32>(0f, 0f, 1f)), 0f) * vec3(0.8f))), vec3(0f), vec3(1f)), 1f));
+    return VertexOutput((_e6 * (_e4 * vec4<f32>(position, 1f))), vec4<f32>(clamp((vec3(0.04f) + (max((_e8 * normal).z, 0f) * vec3(0.8f))), vec3(0f), vec3(1f)), 1f));
 }
 
 @fragment 

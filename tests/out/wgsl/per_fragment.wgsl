@@ -35,15 +35,15 @@ fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>)
     let _e33 = max(max(_e28.x, _e28.y), _e28.z);
     let _e34 = (_e33 > 0f);
     let _e39 = select(_e16, normalize((_e27 / vec3(select(1f, _e33, _e34)))), _e34);
-    let _e44 = (vec3<f32>(1f, 2f, 3f) - varying0_);
-    let _e45 = abs(_e44);
-    let _e50 = max(max(_e45.x, _e45.y), _e45.z);
-    let _e51 = (_e50 > 0f);
-    let _e54 = (_e44 / vec3(select(1f, _e50, _e51)));
-    let _e55 = length(_e54);
-    let _e58 = select(_e16, (_e54 / vec3(_e55)), _e51);
-    let _e65 = max(dot(_e17, _e58), 0f);
-    let _e67 = (_e58 + _e39);
+    let _e45 = (vec3<f32>(1f, 2f, 3f) - varying0_);
+    let _e46 = abs(_e45);
+    let _e51 = max(max(_e46.x, _e46.y), _e46.z);
+    let _e52 = (_e51 > 0f);
+    let _e55 = (_e45 / vec3(select(1f, _e51, _e52)));
+    let _e56 = length(_e55);
+    let _e59 = select(_e16, (_e55 / vec3(_e56)), _e52);
+    let _e65 = max(dot(_e17, _e59), 0f);
+    let _e67 = (_e59 + _e39);
     let _e68 = abs(_e67);
     let _e73 = max(max(_e68.x, _e68.y), _e68.z);
     let _e74 = (_e73 > 0f);
@@ -55,5 +55,5 @@ fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>)
     let _e110 = max(max(_e105.x, _e105.y), _e105.z);
     let _e111 = (_e110 > 0f);
     let _e118 = max(dot(_e17, select(_e16, normalize((_e104 / vec3(select(1f, _e110, _e111)))), _e111)), 0f);
-    return vec4<f32>(clamp(((vec3(0.04f) + ((1f / (1f + ((_e50 * _e55) * 0.05f))) * ((_e65 * vec3<f32>(0.2f, 0.5f, 0.3f)) + (select(0f, select(0f, pow(_e81, 96f), (_e81 > 0f)), (_e65 > 0f)) * _e23)))) + ((_e96 * vec3<f32>(0.04f, 0.1f, 0.09f)) + (select(0f, select(0f, pow(_e118, 96f), (_e118 > 0f)), (_e96 > 0f)) * vec3(0.3f)))), _e16, _e23), 1f);
+    return vec4<f32>(clamp(((vec3(0.04f) + ((1f / (1f + ((_e51 * _e56) * 0.05f))) * ((_e65 * vec3<f32>(0.2f, 0.5f, 0.3f)) + (select(0f, select(0f, pow(_e81, 96f), (_e81 > 0f)), (_e65 > 0f)) * _e23)))) + ((_e96 * vec3<f32>(0.04f, 0.1f, 0.09f)) + (select(0f, select(0f, pow(_e118, 96f), (_e118 > 0f)), (_e96 > 0f)) * vec3(0.3f)))), _e16, _e23), 1f);
 }

@@ -1,0 +1,29 @@
+#version 330 core
+struct Transforms {
+    mat4x4 model_view;
+    mat4x4 projection;
+    mat3x3 normal_matrix;
+};
+struct VertexOutput {
+    vec4 clip_position;
+    vec4 varying0_;
+};
+layout(std140) uniform Transforms_block_0Vertex { Transforms _group_0_binding_0_vs; };
+
+layout(location = 0) in vec3 _p2vs_location0;
+layout(location = 1) in vec3 _p2vs_location1;
+smooth out vec4 _vs2fs_location0;
+
+void main() {
+    vec3 position = _p2vs_location0;
+    vec3 normal = _p2vs_location1;
+    mat4x4 _e4 = _group_0_binding_0_vs.model_view;
+    mat4x4 _e6 = _group_0_binding_0_vs.projection;
+    mat3x3 _e8 = _group_0_binding_0_vs.normal_matrix;
+    VertexOutput _tmp_return = VertexOutput((_e6 * (_e4 * vec4(position, 1.0))), vec4(clamp((vec3(0.04, 0.02, 0.02) + (max(dot((_e8 * normal), vec3(0.25916052, 0.4319342, 0.8638684)), 0.0) * vec3(0.8, 0.4, 0.3))), vec3(0.0), vec3(1.0)), 1.0));
+    gl_Position = _tmp_return.clip_position;
+    _vs2fs_location0 = _tmp_return.varying0_;
+    gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);
+    return;
+}
+

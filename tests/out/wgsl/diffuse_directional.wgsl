@@ -1,0 +1,26 @@
+struct Transforms {
+    model_view: mat4x4<f32>,
+    projection: mat4x4<f32>,
+    normal_matrix: mat3x3<f32>,
+}
+
+struct VertexOutput {
+    @builtin(position) clip_position: vec4<f32>,
+    @location(0) varying0_: vec4<f32>,
+}
+
+@group(0) @binding(0) 
+var<uniform> transforms: Transforms;
+
+@vertex 
+fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> VertexOutput {
+    let _e4 = transforms.model_view;
+    let _e6 = transforms.projection;
+    let _e8 = transforms.normal_matrix;
+    return VertexOutput((_e6 * (_e4 * vec4<f32>(position, 1f))), vec4<f32>(clamp((vec3<f32>(0.04f, 0.02f, 0.02f) + (max(dot((_e8 * normal), vec3<f32>(0.25916052f, 0.4319342f, 0.8638684f)), 0f) * vec3<f32>(0.8f, 0.4f, 0.3f))), vec3(0f), vec3(1f)), 1f));
+}
+
+@fragment 
+fn fs_main(@location(0) varying0_: vec4<f32>) -> @location(0) vec4<f32> {
+    return varying0_;
+}
