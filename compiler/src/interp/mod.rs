@@ -9,6 +9,7 @@
 //! [`apply`] is the semantics of one operation; the builder's constant
 //! folder calls it too, so folding can never disagree with evaluation.
 
+pub mod bounds;
 mod value;
 
 pub use value::{Real, Value};

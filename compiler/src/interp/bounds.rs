@@ -1,0 +1,1016 @@
+//! What a conforming GPU may compute for each node: a rigorous interval.
+//!
+//! [`eval_all`] walks the arena like [`super::eval_all`], but each float
+//! component is an [`Interval`] of `f32` values that holds every result a
+//! GPU may produce under the precision rules of the WGSL and Vulkan specs,
+//! given the same `f32` inputs and uniforms. The per-operation rules, with
+//! their sources, are in `docs/tolerances.md`; in short:
+//!
+//! - `+`, `-`, `*` are correctly rounded, and may be contracted into `fma`:
+//!   the exact range, rounded outward to the `f32` grid, covers both.
+//! - `/` is 2.5 ULP for divisors in [2⁻¹²⁶, 2¹²⁶]; `inverseSqrt` 2 ULP;
+//!   `sqrt` is inherited from `1 / inverseSqrt`; `length`, `normalize`,
+//!   `dot`, `reflect` from their definitions, summed in any order.
+//! - `pow` is inherited from `exp2(y · log2(x))`; `exp2` is 3 + 2|x| ULP;
+//!   `log2` 3 ULP outside [0.5, 2] and 2⁻²¹ absolute inside.
+//! - `max`, `min`, `clamp`, `abs`, negation, selects are exact.
+//! - Any subnormal input or result may be flushed to zero.
+//!
+//! A comparison whose operands' intervals overlap may go either way on a
+//! GPU: it is [`Truth::Either`]. A select on it takes the hull of both
+//! branches, unless the caller forces the condition ([`color`] does, for up
+//! to [`MAX_FORCED`] such comparisons, so the check stays tight).
+//!
+//! The interval model is one compliant evaluation's superset, so the f32
+//! interpreter's value (which is one compliant evaluation) always lies
+//! inside; the tests check that.
+
+use crate::ir::{Binary, Builtin, Expr, Handle, Input, Program, Type, Unary, Uniform};
+
+use super::Env;
+
+/// The smallest positive normal `f32`, 2⁻¹²⁶.
+pub const MIN_NORMAL: f64 = f32::MIN_POSITIVE as f64;
+/// `f32`'s unit roundoff, 2⁻²⁴: half an ULP, relative.
+pub const UNIT_ROUNDOFF: f64 = 1.0 / 16_777_216.0;
+/// One ULP of an `f32` relative to its magnitude, at most: 2⁻²³.
+pub const ULP_RELATIVE: f64 = 2.0 * UNIT_ROUNDOFF;
+/// The smallest positive subnormal `f32`, 2⁻¹⁴⁹: the ULP below 2⁻¹²⁶.
+pub const ULP_SUBNORMAL: f64 = 1.401_298_464_324_817e-45;
+
+/// ULP allowance of `/` (WGSL and Vulkan: 2.5 ULP for |y| in [2⁻¹²⁶, 2¹²⁶]).
+pub const DIV_ULP: f64 = 2.5;
+/// ULP allowance of `inverseSqrt` (2 ULP).
+pub const INVERSE_SQRT_ULP: f64 = 2.0;
+/// ULP allowance of `log2` outside [0.5, 2] (3 ULP).
+pub const LOG2_ULP: f64 = 3.0;
+/// Absolute allowance of `log2` inside [0.5, 2] (2⁻²¹).
+pub const LOG2_ABSOLUTE: f64 = 1.0 / 2_097_152.0;
+/// The constant part of `exp2`'s allowance, 3 + 2|x| ULP.
+pub const EXP2_ULP: f64 = 3.0;
+/// How many ambiguous comparisons [`color`] enumerates before it falls back
+/// to hulls.
+pub const MAX_FORCED: usize = 4;
+
+/// A closed interval of `f32` values, held in `f64`. `[-inf, inf]` also
+/// stands for "anything, NaN included".
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interval {
+    /// The least value.
+    pub lo: f64,
+    /// The greatest value.
+    pub hi: f64,
+}
+
+impl Interval {
+    /// Every value, NaN included.
+    pub const ANY: Interval = Interval {
+        lo: f64::NEG_INFINITY,
+        hi: f64::INFINITY,
+    };
+
+    /// One value.
+    pub fn point(x: f64) -> Interval {
+        if x.is_nan() {
+            Interval::ANY
+        } else {
+            Interval { lo: x, hi: x }
+        }
+    }
+
+    /// The `f32` input `x` as a GPU reads it: itself, or 0 when subnormal.
+    pub fn input(x: f32) -> Interval {
+        Interval::point(f64::from(x)).flushed()
+    }
+
+    /// Whether `x` is a value of the interval (NaN only in [`Interval::ANY`]).
+    pub fn contains(&self, x: f64) -> bool {
+        if x.is_nan() {
+            self.is_any()
+        } else {
+            self.lo <= x && x <= self.hi
+        }
+    }
+
+    /// Whether this is [`Interval::ANY`].
+    pub fn is_any(&self) -> bool {
+        self.lo == f64::NEG_INFINITY && self.hi == f64::INFINITY
+    }
+
+    /// Whether it holds one value.
+    pub fn is_point(&self) -> bool {
+        self.lo == self.hi
+    }
+
+    /// The smallest interval holding both.
+    pub fn hull(self, other: Interval) -> Interval {
+        Interval {
+            lo: self.lo.min(other.lo),
+            hi: self.hi.max(other.hi),
+        }
+    }
+
+    /// The largest magnitude.
+    pub fn magnitude(&self) -> f64 {
+        self.lo.abs().max(self.hi.abs())
+    }
+
+    /// The distance from `x` to the farther end: the error bound around `x`.
+    pub fn radius_about(&self, x: f64) -> f64 {
+        (x - self.lo).max(self.hi - x)
+    }
+
+    /// The exact range `[lo, hi]` (any reals, or NaN for "anything") as
+    /// the `f32` values that round it: outward to the `f32` grid, then with
+    /// 0 added where a subnormal may be flushed.
+    pub fn rounded(lo: f64, hi: f64) -> Interval {
+        if lo.is_nan() || hi.is_nan() {
+            return Interval::ANY;
+        }
+        Interval {
+            lo: down32(lo),
+            hi: up32(hi),
+        }
+        .flushed()
+    }
+
+    /// Adds 0 where the interval holds a subnormal a GPU may flush.
+    pub fn flushed(self) -> Interval {
+        if self.lo < MIN_NORMAL && self.hi > -MIN_NORMAL {
+            Interval {
+                lo: self.lo.min(0.0),
+                hi: self.hi.max(0.0),
+            }
+        } else {
+            self
+        }
+    }
+
+    /// Widens a range of exact results by `ulps` ULP of each end (bounded
+    /// as `ulps · 2⁻²³ · |x|`, plus `ulps` subnormal ULPs), then rounds it.
+    ///
+    /// An exact 0 stays 0: the allowance there would be a subnormal, which
+    /// every implementation of `0 / y` (as `0 · rcp(y)` or a true divide)
+    /// returns as 0 (`docs/tolerances.md`, "assumptions").
+    fn with_ulps(lo: f64, hi: f64, ulps: f64) -> Interval {
+        if lo == 0.0 && hi == 0.0 {
+            return Interval::point(0.0);
+        }
+        let widen = |x: f64| {
+            if x.is_finite() {
+                ulps * (ULP_RELATIVE * x.abs() + ULP_SUBNORMAL)
+            } else {
+                0.0
+            }
+        };
+        Interval::rounded(nudge_down(lo - widen(lo)), nudge_up(hi + widen(hi)))
+    }
+}
+
+/// The next `f32` above (`up`) or below a finite value (`f32::next_up`
+/// is newer than the workspace's MSRV).
+fn f32_step(x: f32, up: bool) -> f32 {
+    if x == 0.0 {
+        let tiny = f32::from_bits(1);
+        return if up { tiny } else { -tiny };
+    }
+    let bits = x.to_bits();
+    f32::from_bits(if (x > 0.0) == up { bits + 1 } else { bits - 1 })
+}
+
+/// The next `f64` above (`up`) or below a finite value.
+fn f64_step(x: f64, up: bool) -> f64 {
+    if x == 0.0 {
+        let tiny = f64::from_bits(1);
+        return if up { tiny } else { -tiny };
+    }
+    let bits = x.to_bits();
+    f64::from_bits(if (x > 0.0) == up { bits + 1 } else { bits - 1 })
+}
+
+/// The largest `f32` value at most `x`.
+pub fn down32(x: f64) -> f64 {
+    if x.is_nan() || x == f64::NEG_INFINITY {
+        return x;
+    }
+    let f = x as f32;
+    let f = if f64::from(f) > x {
+        f32_step(f, false)
+    } else {
+        f
+    };
+    f64::from(f)
+}
+
+/// The smallest `f32` value at least `x`.
+pub fn up32(x: f64) -> f64 {
+    if x.is_nan() || x == f64::INFINITY {
+        return x;
+    }
+    let f = x as f32;
+    let f = if f64::from(f) < x {
+        f32_step(f, true)
+    } else {
+        f
+    };
+    f64::from(f)
+}
+
+/// A little below an `f64` result that may carry a rounding error of its own.
+fn nudge_down(x: f64) -> f64 {
+    if x.is_finite() {
+        f64_step(f64_step(x, false), false)
+    } else {
+        x
+    }
+}
+
+/// A little above an `f64` result that may carry a rounding error of its own.
+fn nudge_up(x: f64) -> f64 {
+    if x.is_finite() {
+        f64_step(f64_step(x, true), true)
+    } else {
+        x
+    }
+}
+
+/// `a + b` and whether `f64` computed it exactly (Knuth's TwoSum).
+fn two_sum(a: f64, b: f64) -> (f64, bool) {
+    let s = a + b;
+    if !s.is_finite() {
+        return (s, true);
+    }
+    let bb = s - a;
+    let err = (a - (s - bb)) + (b - bb);
+    (s, err == 0.0)
+}
+
+/// A directed sum of `f64` terms: the result is at most (`up == false`)
+/// or at least (`up == true`) the exact sum.
+fn sum_directed(terms: &[f64], up: bool) -> f64 {
+    let mut acc = 0.0;
+    for &t in terms {
+        let (s, exact) = two_sum(acc, t);
+        acc = if exact {
+            s
+        } else if up {
+            f64_step(s, true)
+        } else {
+            f64_step(s, false)
+        };
+    }
+    acc
+}
+
+/// The exact product range of two intervals (endpoints are `f32` values,
+/// so each product is exact in `f64`). NaN where `0 · ∞` may occur.
+fn product_range(a: Interval, b: Interval) -> (f64, f64) {
+    let p = [a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi];
+    if p.iter().any(|x| x.is_nan()) {
+        return (f64::NAN, f64::NAN);
+    }
+    (
+        p.iter().copied().fold(f64::INFINITY, f64::min),
+        p.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    )
+}
+
+/// `a + b` on a GPU.
+pub fn add(a: Interval, b: Interval) -> Interval {
+    Interval::rounded(
+        sum_directed(&[a.lo, b.lo], false),
+        sum_directed(&[a.hi, b.hi], true),
+    )
+}
+
+/// `a - b` on a GPU.
+pub fn sub(a: Interval, b: Interval) -> Interval {
+    add(a, neg(b))
+}
+
+/// `-a` (exact).
+pub fn neg(a: Interval) -> Interval {
+    Interval {
+        lo: -a.hi,
+        hi: -a.lo,
+    }
+}
+
+/// `a * b` on a GPU (or its unrounded product, under contraction).
+pub fn mul(a: Interval, b: Interval) -> Interval {
+    let (lo, hi) = product_range(a, b);
+    Interval::rounded(lo, hi)
+}
+
+/// `a / b` on a GPU.
+///
+/// Inside [2⁻¹²⁶, 2¹²⁶] the divisor gets the specs' 2.5 ULP. Beyond 2¹²⁶
+/// the specs give no bound; we assume the quotient lies between 0 and the
+/// exact one widened by 2.5 ULP (an implementation may flush the tiny
+/// result, as `x · rcp(y)` does). A divisor that may be 0 allows anything.
+pub fn div(a: Interval, b: Interval) -> Interval {
+    if b.lo <= 0.0 && b.hi >= 0.0 {
+        return Interval::ANY;
+    }
+    let q = [a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi];
+    if q.iter().any(|x| x.is_nan()) {
+        return Interval::ANY;
+    }
+    let lo = q.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = q.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let mut out = Interval::with_ulps(lo, hi, DIV_ULP);
+    if b.magnitude() > 2f64.powi(126) {
+        out = out.hull(Interval::point(0.0));
+    }
+    out
+}
+
+/// `max(a, b)` (exact).
+pub fn max(a: Interval, b: Interval) -> Interval {
+    Interval {
+        lo: a.lo.max(b.lo),
+        hi: a.hi.max(b.hi),
+    }
+}
+
+/// `min(a, b)` (exact).
+pub fn min(a: Interval, b: Interval) -> Interval {
+    Interval {
+        lo: a.lo.min(b.lo),
+        hi: a.hi.min(b.hi),
+    }
+}
+
+/// `|a|` (exact).
+pub fn abs(a: Interval) -> Interval {
+    if a.lo >= 0.0 {
+        a
+    } else if a.hi <= 0.0 {
+        neg(a)
+    } else {
+        Interval {
+            lo: 0.0,
+            hi: a.magnitude(),
+        }
+    }
+}
+
+/// `a²` as a product of a value with itself (never negative).
+fn square_range(a: Interval) -> (f64, f64) {
+    let m = abs(a);
+    (m.lo * m.lo, m.hi * m.hi)
+}
+
+/// `inverseSqrt(a)` on a GPU: 2 ULP; `inverseSqrt(0)` is +∞.
+pub fn inverse_sqrt(a: Interval) -> Interval {
+    if a.lo < 0.0 {
+        return Interval::ANY;
+    }
+    let hi = if a.lo == 0.0 {
+        f64::INFINITY
+    } else {
+        1.0 / a.lo.sqrt()
+    };
+    Interval::with_ulps(1.0 / a.hi.sqrt(), hi, INVERSE_SQRT_ULP)
+}
+
+/// `sqrt(a)` on a GPU: inherited from `1 / inverseSqrt(a)`, so `sqrt(0)`
+/// may be 0 (`1 / ∞`).
+pub fn sqrt(a: Interval) -> Interval {
+    if a.lo == 0.0 && a.hi == 0.0 {
+        // 1 / inverseSqrt(0) = 1 / ∞ = 0.
+        return Interval::point(0.0);
+    }
+    let r = inverse_sqrt(a);
+    if r.is_any() {
+        return r;
+    }
+    let mut out = div(
+        Interval::point(1.0),
+        Interval {
+            lo: r.lo.max(f64::MIN_POSITIVE),
+            hi: r.hi,
+        },
+    );
+    if a.lo == 0.0 {
+        out = out.hull(Interval::point(0.0));
+    }
+    out
+}
+
+/// A dot product `Σ aᵢbᵢ` on a GPU, summed in any order and maybe fused:
+/// within γₖ Σ|aᵢbᵢ| of the exact sum (Higham's bound), where k counts the
+/// roundings a path through the sum can meet: one per addition, one per
+/// product that is not exact. Exact zero products drop out.
+///
+/// Each term is its exact product range and whether it is an exact `f32`
+/// value (both factors points, or one exactly 0).
+fn dot_of(terms: &[(f64, f64, bool)]) -> Interval {
+    if terms.iter().any(|t| t.0.is_nan() || t.1.is_nan()) {
+        return Interval::ANY;
+    }
+    let terms: Vec<(f64, f64, bool)> = terms
+        .iter()
+        .copied()
+        .filter(|&(lo, hi, _)| !(lo == 0.0 && hi == 0.0))
+        .collect();
+    if terms.is_empty() {
+        return Interval::point(0.0);
+    }
+    let lows: Vec<f64> = terms.iter().map(|t| t.0).collect();
+    let highs: Vec<f64> = terms.iter().map(|t| t.1).collect();
+    let (lo, hi) = (sum_directed(&lows, false), sum_directed(&highs, true));
+    let all_exact = terms.iter().all(|t| t.2);
+    if all_exact && exact_in_any_order(&lows) {
+        return Interval::point(lo);
+    }
+    let k = terms.len() - 1 + terms.iter().filter(|t| !t.2).count();
+    if k == 0 {
+        return Interval::rounded(lo, hi);
+    }
+    let k = k as f64;
+    let gamma = k * UNIT_ROUNDOFF / (1.0 - k * UNIT_ROUNDOFF);
+    let magnitude = sum_directed(
+        &terms
+            .iter()
+            .map(|t| t.0.abs().max(t.1.abs()))
+            .collect::<Vec<_>>(),
+        true,
+    );
+    // Each partial sum or unfused product may also be flushed.
+    let slack = gamma * magnitude + 2.0 * k * MIN_NORMAL;
+    Interval::rounded(nudge_down(lo - slack), nudge_up(hi + slack))
+}
+
+/// One term of a dot product: its exact range, and whether a GPU gets it
+/// exactly (a product of points that is a normal `f32`, or exactly 0).
+fn term(a: Interval, b: Interval, (lo, hi): (f64, f64)) -> (f64, f64, bool) {
+    let zero = |x: Interval| x.lo == 0.0 && x.hi == 0.0;
+    let representable =
+        |x: f64| x.is_finite() && f64::from(x as f32) == x && (x == 0.0 || x.abs() >= MIN_NORMAL);
+    let exact = zero(a) || zero(b) || (a.is_point() && b.is_point() && representable(lo));
+    (lo, hi, exact)
+}
+
+/// Whether every partial sum of these `f32` values, in any order, is an
+/// exact normal (or zero) `f32`: then any order gives the exact sum.
+fn exact_in_any_order(terms: &[f64]) -> bool {
+    let representable = |x: f64| f64::from(x as f32) == x && (x == 0.0 || x.abs() >= MIN_NORMAL);
+    if !terms.iter().all(|&t| representable(t)) {
+        return false;
+    }
+    (1u32..(1 << terms.len())).all(|mask| {
+        let chosen: Vec<f64> = (0..terms.len())
+            .filter(|i| mask & (1 << i) != 0)
+            .map(|i| terms[i])
+            .collect();
+        let (lo, hi) = (sum_directed(&chosen, false), sum_directed(&chosen, true));
+        lo == hi && representable(lo)
+    })
+}
+
+/// `dot(a, b)` on a GPU.
+pub fn dot(a: &[Interval], b: &[Interval]) -> Interval {
+    let terms: Vec<(f64, f64, bool)> = a
+        .iter()
+        .zip(b)
+        .map(|(&x, &y)| term(x, y, product_range(x, y)))
+        .collect();
+    dot_of(&terms)
+}
+
+/// `dot(a, a)` on a GPU: like [`dot`], but knowing each product is a square.
+fn dot_self(a: &[Interval]) -> Interval {
+    let terms: Vec<(f64, f64, bool)> = a.iter().map(|&x| term(x, x, square_range(x))).collect();
+    let d = dot_of(&terms);
+    // A sum of squares rounds to no less than 0.
+    Interval {
+        lo: d.lo.max(0.0),
+        hi: d.hi,
+    }
+}
+
+/// `length(a)` on a GPU: `sqrt(dot(a, a))`.
+pub fn length(a: &[Interval]) -> Interval {
+    sqrt(dot_self(a))
+}
+
+/// `normalize(a)` on a GPU: `a / length(a)`.
+///
+/// Whatever the GPU's value of `a`, each component of the result is at most
+/// 1 in magnitude but for the rounding of the length and the division, so
+/// the result is also clipped to that.
+pub fn normalize(a: &[Interval]) -> Vec<Interval> {
+    let len = length(a);
+    let may_be_zero = a.iter().all(|c| c.contains(0.0));
+    // |aᵢ / L| ≤ |a| / L ≤ (1 + 2.5 ULP) / (1 − ε_L), ε_L the length's
+    // relative error: γ₃/2 from the squares' sum, 2 + 2.5 ULP from sqrt.
+    let n = a.len() as f64;
+    let gamma = n * UNIT_ROUNDOFF / (1.0 - n * UNIT_ROUNDOFF);
+    let eps_len = gamma / 2.0 + (INVERSE_SQRT_ULP + DIV_ULP) * ULP_RELATIVE + 1e-12;
+    let limit = up32((1.0 + DIV_ULP * ULP_RELATIVE) / (1.0 - eps_len));
+    a.iter()
+        .map(|&c| {
+            let q = div(c, len);
+            if may_be_zero {
+                return Interval::ANY;
+            }
+            Interval {
+                lo: q.lo.max(-limit),
+                hi: q.hi.min(limit),
+            }
+        })
+        .collect()
+}
+
+/// `log2(a)` on a GPU: 3 ULP outside [0.5, 2], 2⁻²¹ absolute inside.
+pub fn log2(a: Interval) -> Interval {
+    if a.lo < 0.0 {
+        return Interval::ANY;
+    }
+    let lo = if a.lo == 0.0 {
+        f64::NEG_INFINITY
+    } else {
+        nudge_down(a.lo.log2())
+    };
+    let hi = if a.hi == 0.0 {
+        f64::NEG_INFINITY
+    } else {
+        nudge_up(a.hi.log2())
+    };
+    let mut allowance: f64 = 0.0;
+    if a.lo <= 2.0 && a.hi >= 0.5 {
+        allowance = LOG2_ABSOLUTE;
+    }
+    if a.lo < 0.5 || a.hi > 2.0 {
+        let m = lo.abs().max(hi.abs());
+        allowance = allowance.max(LOG2_ULP * (ULP_RELATIVE * m + ULP_SUBNORMAL));
+    }
+    if allowance.is_infinite() {
+        // log2(0) = −∞, and the ULP bound there says nothing more.
+        return Interval::rounded(
+            f64::NEG_INFINITY,
+            hi + LOG2_ULP * (ULP_RELATIVE * hi.abs() + ULP_SUBNORMAL),
+        );
+    }
+    Interval::rounded(lo - allowance, hi + allowance)
+}
+
+/// `exp2(a)` on a GPU: 3 + 2|x| ULP.
+///
+/// Two assumptions where the bound says nothing useful: the result is
+/// never negative, and a result the bound lets stray more than 2⁻¹²⁶
+/// from a value below 2⁻¹²⁶ stays within [0, 2⁻¹²⁶].
+pub fn exp2(a: Interval) -> Interval {
+    if a.lo.is_nan() || a.hi.is_nan() {
+        return Interval::ANY;
+    }
+    let ulps = |x: f64| EXP2_ULP + 2.0 * x.abs();
+    let bound = |x: f64, up: bool| {
+        let e = x.exp2();
+        let relative = ulps(x) * ULP_RELATIVE * e;
+        let absolute = (ulps(x) * ULP_SUBNORMAL).min(MIN_NORMAL);
+        if up {
+            nudge_up(e + relative + absolute)
+        } else {
+            nudge_down(e - relative - absolute)
+        }
+    };
+    let lo = if a.lo == f64::NEG_INFINITY {
+        0.0
+    } else {
+        bound(a.lo, false).max(0.0)
+    };
+    let hi = if a.hi == f64::NEG_INFINITY {
+        MIN_NORMAL
+    } else {
+        bound(a.hi, true)
+    };
+    Interval::rounded(lo, hi)
+}
+
+/// `pow(a, b)` on a GPU: inherited from `exp2(b · log2(a))`.
+pub fn pow(a: Interval, b: Interval) -> Interval {
+    exp2(mul(b, log2(a)))
+}
+
+/// A boolean a GPU may compute either way.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Truth {
+    /// Certainly true.
+    True,
+    /// Certainly false.
+    False,
+    /// Either, depending on rounding.
+    Either,
+}
+
+impl Truth {
+    fn of(always: bool, never: bool) -> Truth {
+        match (always, never) {
+            (true, _) => Truth::True,
+            (false, true) => Truth::False,
+            (false, false) => Truth::Either,
+        }
+    }
+}
+
+/// One node's set of possible GPU values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Bound {
+    /// A float scalar (`n == 1`) or vector of `n` components.
+    Float([Interval; 4], u8),
+    /// A column-major matrix, `columns` × `rows`.
+    Mat([[Interval; 4]; 4], u8, u8),
+    /// A boolean.
+    Bool(Truth),
+}
+
+impl Bound {
+    /// The components and count of a float scalar or vector.
+    pub fn float(&self) -> ([Interval; 4], usize) {
+        match *self {
+            Bound::Float(v, n) => (v, n as usize),
+            ref other => unreachable!("expected a float, found {other:?}"),
+        }
+    }
+
+    /// The four components of a `vec4`.
+    pub fn as_vec4(&self) -> [Interval; 4] {
+        self.float().0
+    }
+
+    /// The inputs as a GPU reads them.
+    fn vec3(v: [f32; 3]) -> Bound {
+        let zero = Interval::point(0.0);
+        Bound::Float(
+            [
+                Interval::input(v[0]),
+                Interval::input(v[1]),
+                Interval::input(v[2]),
+                zero,
+            ],
+            3,
+        )
+    }
+
+    fn mat<const C: usize>(m: [[f32; C]; C]) -> Bound {
+        let mut out = [[Interval::point(0.0); 4]; 4];
+        for c in 0..C {
+            for r in 0..C {
+                out[c][r] = Interval::input(m[c][r]);
+            }
+        }
+        Bound::Mat(out, C as u8, C as u8)
+    }
+
+    fn hull(self, other: Bound) -> Bound {
+        match (self, other) {
+            (Bound::Float(a, n), Bound::Float(b, _)) => {
+                let mut out = a;
+                for i in 0..n as usize {
+                    out[i] = a[i].hull(b[i]);
+                }
+                Bound::Float(out, n)
+            }
+            (Bound::Bool(a), Bound::Bool(b)) => Bound::Bool(if a == b { a } else { Truth::Either }),
+            (a, _) => a,
+        }
+    }
+}
+
+/// The result of [`eval_all`]: every node's bound, and the comparisons
+/// that could go either way and were not forced.
+#[derive(Clone, Debug)]
+pub struct Evaluation {
+    /// Each node's bound, indexed like the arena.
+    pub values: Vec<Bound>,
+    /// The ambiguous comparisons, in arena order.
+    pub ambiguous: Vec<Handle>,
+}
+
+/// Bounds every node, given the GPU's `f32` inputs.
+///
+/// `varyings` replaces the bound of each [`Expr::Varying`] node (the
+/// interpolated values a fragment may see); `forced` fixes the outcome of
+/// ambiguous comparisons (a select on an unforced one takes the hull of
+/// both branches).
+pub fn eval_all(
+    program: &Program,
+    env: &Env<f32>,
+    varyings: &[(Handle, Bound)],
+    forced: &[(Handle, bool)],
+) -> Evaluation {
+    let mut values: Vec<Bound> = Vec::with_capacity(program.nodes.len());
+    let mut ambiguous = Vec::new();
+    for (i, node) in program.nodes.iter().enumerate() {
+        let value = match node.expr {
+            Expr::Input(Input::Position) => Bound::vec3(env.position),
+            Expr::Input(Input::Normal) => Bound::vec3(env.normal),
+            Expr::Builtin(Builtin::FrontFacing) => Bound::Bool(if env.front_facing {
+                Truth::True
+            } else {
+                Truth::False
+            }),
+            Expr::Uniform(Uniform::ModelView) => Bound::mat(env.uniforms.model_view),
+            Expr::Uniform(Uniform::Projection) => Bound::mat(env.uniforms.projection),
+            Expr::Uniform(Uniform::NormalMatrix) => Bound::mat(env.uniforms.normal_matrix),
+            Expr::Uniform(Uniform::Param { index, width }) => Bound::Float(
+                env.uniforms.params[index as usize].map(Interval::input),
+                width,
+            ),
+            Expr::Varying(inner) => varyings
+                .iter()
+                .find(|(h, _)| h.index() == i)
+                .map(|(_, v)| *v)
+                .unwrap_or(values[inner.index()]),
+            ref expr => {
+                let args: Vec<&Bound> =
+                    expr.operands().iter().map(|h| &values[h.index()]).collect();
+                let mut value = apply(expr, node.ty, &args);
+                if let Bound::Bool(Truth::Either) = value {
+                    match forced.iter().find(|(h, _)| h.index() == i) {
+                        Some(&(_, b)) => {
+                            value = Bound::Bool(if b { Truth::True } else { Truth::False })
+                        }
+                        None => ambiguous.push(Handle::new(i)),
+                    }
+                }
+                value
+            }
+        };
+        values.push(value);
+    }
+    Evaluation { values, ambiguous }
+}
+
+/// The bound of one operation on bounded operands.
+pub fn apply(expr: &Expr, ty: Type, args: &[&Bound]) -> Bound {
+    use Bound::{Bool, Float};
+    let zero = Interval::point(0.0);
+    match *expr {
+        Expr::Const(c) => match super::Value::<f32>::of_const(c) {
+            super::Value::Float(v, n) => Float(v.map(Interval::input), n),
+            super::Value::Bool(b) => Bool(if b { Truth::True } else { Truth::False }),
+            super::Value::Mat(..) => unreachable!("no matrix constants"),
+        },
+        Expr::Input(_) | Expr::Builtin(_) | Expr::Uniform(_) | Expr::Varying(_) => {
+            unreachable!("{expr:?} has no operands to apply to")
+        }
+        Expr::Compose(_) => {
+            let mut out = [zero; 4];
+            let mut k = 0;
+            for arg in args {
+                let (v, n) = arg.float();
+                out[k..k + n].copy_from_slice(&v[..n]);
+                k += n;
+            }
+            Float(out, k as u8)
+        }
+        Expr::Splat(_, n) => Float([args[0].float().0[0]; 4], n),
+        Expr::Swizzle(_, ref pattern) => {
+            let (v, _) = args[0].float();
+            let mut out = [zero; 4];
+            for (o, &p) in out.iter_mut().zip(pattern) {
+                *o = v[p as usize];
+            }
+            Float(out, pattern.len() as u8)
+        }
+        Expr::Unary(op, _) => {
+            let (v, n) = args[0].float();
+            let mut out = [zero; 4];
+            match op {
+                Unary::Neg => (0..n).for_each(|i| out[i] = neg(v[i])),
+                Unary::Abs => (0..n).for_each(|i| out[i] = abs(v[i])),
+                Unary::Sqrt => (0..n).for_each(|i| out[i] = sqrt(v[i])),
+                Unary::Length => return Float([length(&v[..n]), zero, zero, zero], 1),
+                Unary::Normalize => out[..n].copy_from_slice(&normalize(&v[..n])),
+            }
+            Float(out, n as u8)
+        }
+        Expr::Binary(op, _, _) => binary(op, ty, args[0], args[1]),
+        Expr::Clamp(..) => {
+            let (x, n) = args[0].float();
+            let (lo, _) = args[1].float();
+            let (hi, _) = args[2].float();
+            let mut out = [zero; 4];
+            for i in 0..n {
+                out[i] = min(max(x[i], lo[i]), hi[i]);
+            }
+            Float(out, n as u8)
+        }
+        Expr::Select { .. } => match args[0] {
+            Bool(Truth::True) => *args[1],
+            Bool(Truth::False) => *args[2],
+            Bool(Truth::Either) => args[1].hull(*args[2]),
+            other => unreachable!("select condition {other:?}"),
+        },
+    }
+}
+
+fn binary(op: Binary, ty: Type, a: &Bound, b: &Bound) -> Bound {
+    use Bound::{Bool, Float};
+    let zero = Interval::point(0.0);
+    if let (Bound::Mat(m, columns, rows), Float(v, _)) = (a, b) {
+        let mut out = [zero; 4];
+        for (r, o) in out.iter_mut().enumerate().take(*rows as usize) {
+            let row: Vec<Interval> = (0..*columns as usize).map(|c| m[c][r]).collect();
+            *o = dot(&row, &v[..*columns as usize]);
+        }
+        return Float(out, *rows);
+    }
+    let (x, nx) = a.float();
+    let (y, ny) = b.float();
+    let n = ty.width().map_or(nx.max(ny), usize::from);
+    let at = |v: &[Interval; 4], w: usize, i: usize| if w == 1 { v[0] } else { v[i] };
+    let zip = |f: &dyn Fn(Interval, Interval) -> Interval| {
+        let mut out = [zero; 4];
+        for (i, o) in out.iter_mut().enumerate().take(n) {
+            *o = f(at(&x, nx, i), at(&y, ny, i));
+        }
+        Float(out, n as u8)
+    };
+    match op {
+        Binary::Add => zip(&add),
+        Binary::Sub => zip(&sub),
+        Binary::Mul => zip(&mul),
+        Binary::Div => zip(&div),
+        Binary::Max => zip(&max),
+        Binary::Min => zip(&min),
+        Binary::Pow => zip(&pow),
+        Binary::Dot => Float([dot(&x[..nx], &y[..ny]), zero, zero, zero], 1),
+        Binary::Reflect => {
+            // e1 − 2 dot(e2, e1) e2, op by op.
+            let k = mul(Interval::point(2.0), dot(&y[..ny], &x[..nx]));
+            let mut out = [zero; 4];
+            for i in 0..nx {
+                out[i] = sub(x[i], mul(k, y[i]));
+            }
+            Float(out, nx as u8)
+        }
+        Binary::Less => Bool(Truth::of(x[0].hi < y[0].lo, x[0].lo >= y[0].hi)),
+        Binary::LessEqual => Bool(Truth::of(x[0].hi <= y[0].lo, x[0].lo > y[0].hi)),
+        Binary::Greater => Bool(Truth::of(x[0].lo > y[0].hi, x[0].hi <= y[0].lo)),
+        Binary::GreaterEqual => Bool(Truth::of(x[0].lo >= y[0].hi, x[0].hi < y[0].lo)),
+        Binary::Equal => Bool(Truth::of(
+            x[0].lo == x[0].hi && y[0].lo == y[0].hi && x[0].lo == y[0].lo,
+            x[0].hi < y[0].lo || x[0].lo > y[0].hi,
+        )),
+    }
+}
+
+/// The colours a GPU may produce: a value passes when it lies in one of
+/// the alternatives, each component in its interval.
+#[derive(Clone, Debug)]
+pub struct ColorBound {
+    /// One interval per component, per combination of ambiguous outcomes.
+    pub alternatives: Vec<[Interval; 4]>,
+    /// How many comparisons could go either way.
+    pub ambiguous: usize,
+}
+
+impl ColorBound {
+    /// The alternative that holds `rgba`, if any.
+    pub fn matching(&self, rgba: [f32; 4]) -> Option<&[Interval; 4]> {
+        self.alternatives
+            .iter()
+            .find(|alt| alt.iter().zip(rgba).all(|(i, c)| i.contains(f64::from(c))))
+    }
+
+    /// The alternative nearest `rgba`: the one holding `reference`, else the first.
+    pub fn nearest(&self, reference: [f32; 4]) -> [Interval; 4] {
+        *self.matching(reference).unwrap_or(&self.alternatives[0])
+    }
+}
+
+/// The bound of the program's colour, enumerating up to [`MAX_FORCED`]
+/// ambiguous comparisons (2ᴺ evaluations) and taking hulls beyond that.
+pub fn color(program: &Program, env: &Env<f32>, varyings: &[(Handle, Bound)]) -> ColorBound {
+    let first = eval_all(program, env, varyings, &[]);
+    let color = |e: &Evaluation| e.values[program.color.index()].as_vec4();
+    let ambiguous = first.ambiguous.len();
+    if ambiguous == 0 || ambiguous > MAX_FORCED {
+        return ColorBound {
+            alternatives: vec![color(&first)],
+            ambiguous,
+        };
+    }
+    let alternatives = (0..1u32 << ambiguous)
+        .map(|mask| {
+            let forced: Vec<(Handle, bool)> = first
+                .ambiguous
+                .iter()
+                .enumerate()
+                .map(|(k, &h)| (h, mask & (1 << k) != 0))
+                .collect();
+            color(&eval_all(program, env, varyings, &forced))
+        })
+        .collect();
+    ColorBound {
+        alternatives,
+        ambiguous,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64) -> Interval {
+        Interval::point(x)
+    }
+
+    #[test]
+    fn directed_rounding_brackets() {
+        let third = 1.0 / 3.0;
+        assert!(down32(third) < third && third < up32(third));
+        assert_eq!(down32(0.5), 0.5);
+        assert_eq!(up32(1e39), f64::INFINITY);
+        assert_eq!(down32(1e39), f64::from(f32::MAX));
+    }
+
+    #[test]
+    fn exact_operations_stay_points() {
+        assert_eq!(add(p(1.0), p(2.0)), p(3.0));
+        assert_eq!(mul(p(0.5), p(3.0)), p(1.5));
+        assert!(mul(p(0.1f32 as f64), p(3.0)).hi > mul(p(0.1f32 as f64), p(3.0)).lo);
+        // Identity rows stay exact, in any order.
+        assert_eq!(
+            dot(
+                &[p(1.0), p(0.0), p(0.0), p(0.0)],
+                &[p(0.3f32 as f64), p(7.0), p(-2.0), p(1.0)]
+            ),
+            p(0.3f32 as f64)
+        );
+    }
+
+    #[test]
+    fn products_cover_fma_and_rounding() {
+        let (a, b, c) = (0.1f32, 0.7f32, -0.07f32);
+        let rounded = a * b + c;
+        let fused = a.mul_add(b, c);
+        let bound = add(mul(p(a.into()), p(b.into())), p(c.into()));
+        assert!(
+            bound.contains(rounded.into()) && bound.contains(fused.into()),
+            "{bound:?}"
+        );
+    }
+
+    #[test]
+    fn subnormals_may_flush() {
+        let tiny = 1e-40f32;
+        assert!(Interval::input(tiny).contains(0.0));
+        assert!(mul(p(1e-20), p(1e-20)).contains(0.0));
+    }
+
+    #[test]
+    fn division_allows_two_and_a_half_ulp() {
+        let q = div(p(1.0), p(3.0));
+        let exact = 1.0 / 3.0;
+        assert!(q.contains(f64::from(f32_step(f32_step(1.0f32 / 3.0, true), true))));
+        assert!(q.radius_about(exact) < 4.0 * ULP_RELATIVE * exact);
+        assert!(div(p(1.0), Interval { lo: -1.0, hi: 1.0 }).is_any());
+    }
+
+    #[test]
+    fn normalize_is_clipped_to_unit() {
+        let v = [
+            Interval {
+                lo: -1e-30,
+                hi: 1e-30,
+            },
+            p(1e-31),
+            p(0.0),
+        ];
+        for c in normalize(&v) {
+            assert!(c.lo >= -1.000_01 && c.hi <= 1.000_01, "{c:?}");
+        }
+        assert!(normalize(&[Interval { lo: 0.0, hi: 1e-30 }, p(0.0), p(0.0)])[0].is_any());
+    }
+
+    #[test]
+    fn pow_inherits_log2_absolute_error() {
+        // log2(1) may be ±2⁻²¹, so pow(1, 128) may be 2^(±2⁻¹⁴).
+        let b = pow(p(1.0), p(128.0));
+        assert!(b.contains(2f64.powf(2f64.powi(-14)) * 0.999_999_9));
+        assert!(!b.contains(1.001));
+        // pow(0, s) for s > 0 is 0 (log2(0) = −∞); never negative.
+        let z = pow(p(0.0), p(5.0));
+        assert!(z.contains(0.0) && z.lo >= 0.0);
+    }
+
+    #[test]
+    fn comparisons_overlapping_are_either() {
+        let a = Bound::Float([Interval { lo: 0.0, hi: 1e-7 }, p(0.0), p(0.0), p(0.0)], 1);
+        let zero = Bound::Float([p(0.0); 4], 1);
+        assert_eq!(
+            binary(Binary::Greater, Type::BOOL, &a, &zero),
+            Bound::Bool(Truth::Either)
+        );
+        let b = Bound::Float([Interval { lo: 1e-7, hi: 2e-7 }, p(0.0), p(0.0), p(0.0)], 1);
+        assert_eq!(
+            binary(Binary::Greater, Type::BOOL, &b, &zero),
+            Bound::Bool(Truth::True)
+        );
+    }
+}
