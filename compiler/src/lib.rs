@@ -22,7 +22,12 @@
 //! assert_eq!(rgba.map(|c| c as f32), [0.84, 0.84, 0.84, 1.0]);
 //! ```
 
+pub mod bindings;
+pub mod brdf;
+pub mod build;
 pub mod emit;
+#[cfg(feature = "gpu")]
+pub mod gpu;
 pub mod interp;
 pub mod ir;
 pub mod lighting;

@@ -11,8 +11,8 @@
 //! - the attenuation denominator, in Horner form `k0 + d (k1 + k2 d)` so
 //!   that `k2 d²` cannot become `0 · ∞`, and bounded below by 2⁻¹²⁶.
 //!
-//! Every spec value reaches the IR through [`Lighting::param`] as a
-//! [`Term`]: a node, and the value when it is known at compile time. A
+//! Every spec value reaches the IR through `Lighting::param` as a
+//! `Term`: a node, and the value when it is known at compile time. A
 //! *known* value lets the code specialise: a zero colour product drops its
 //! term, a directional light gets a constant `VP`, cutoff 180 drops the
 //! spot. A value is unknown when the spec makes it a runtime parameter

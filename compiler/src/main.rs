@@ -62,12 +62,49 @@ enum Command {
         #[arg(long)]
         everything_on: bool,
     },
+    /// Generate a Rust module with typed bindings for a spec: the uniform
+    /// struct and its setters, the shaders as constants, the wgpu layouts.
+    Bindings {
+        /// The spec file (RON).
+        spec: PathBuf,
+        /// Output path (default: stdout).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Leave out the wgpu items: the module then needs only bytemuck and glam.
+        #[arg(long)]
+        no_wgpu: bool,
+        /// The shaders to embed (default: all three).
+        #[arg(long = "target", value_enum, value_delimiter = ',')]
+        targets: Vec<BindingsTarget>,
+        /// The GLSL version of the embedded GLSL.
+        #[arg(long, default_value = "330", value_parser = parse_glsl_version)]
+        glsl_version: GlslVersion,
+    },
     /// Print each spec's SPIR-V instruction count, specialised and with
     /// everything on, and their ratio.
     Stats {
         /// The spec files (RON).
         #[arg(required = true)]
         specs: Vec<PathBuf>,
+    },
+    /// Run the spec's shaders on a real driver (lavapipe / llvmpipe) and
+    /// hold every sample to the interpreter within the specs' precision.
+    #[cfg(feature = "gpu")]
+    Validate {
+        /// The spec file (RON).
+        spec: PathBuf,
+        /// Which shaders to run: WGSL and SPIR-V on Vulkan, GLSL on GL.
+        #[arg(long, value_enum, default_value = "all")]
+        target: ValidateTarget,
+        /// Samples per model-view.
+        #[arg(long, default_value_t = 256)]
+        samples: usize,
+        /// Model-views: the spec's, then animated ones written at run time.
+        #[arg(long, default_value_t = 4)]
+        model_views: usize,
+        /// Check only the spec's own shading frequency.
+        #[arg(long)]
+        own_shading: bool,
     },
     /// Evaluate the lighting at samples, one `r,g,b,a` line per sample.
     Eval {
@@ -88,6 +125,22 @@ enum Command {
         #[arg(long, value_enum, default_value = "f32")]
         print: PrintPrecision,
     },
+}
+
+#[cfg(feature = "gpu")]
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum ValidateTarget {
+    Wgsl,
+    Spirv,
+    Glsl,
+    All,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum BindingsTarget {
+    Wgsl,
+    Spirv,
+    Glsl,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -279,6 +332,42 @@ fn run(command: Command) -> Result<(), Failure> {
                 },
             }
         }
+        Command::Bindings {
+            spec,
+            output,
+            no_wgpu,
+            targets,
+            glsl_version,
+        } => {
+            use lightc::bindings::{BindingsOptions, Target as Embed};
+            let targets = if targets.is_empty() {
+                vec![
+                    BindingsTarget::Wgsl,
+                    BindingsTarget::Spirv,
+                    BindingsTarget::Glsl,
+                ]
+            } else {
+                targets
+            };
+            let options = BindingsOptions {
+                wgpu: !no_wgpu,
+                targets: targets
+                    .iter()
+                    .map(|t| match t {
+                        BindingsTarget::Wgsl => Embed::Wgsl,
+                        BindingsTarget::Spirv => Embed::Spirv,
+                        BindingsTarget::Glsl => Embed::Glsl(glsl_version),
+                    })
+                    .collect(),
+                source_name: spec.file_name().map(|n| n.to_string_lossy().into_owned()),
+            };
+            let compiled = compile(&spec, &Options::default())?;
+            let text = lightc::bindings::rust_module(&compiled, &options)?;
+            match output {
+                Some(path) => write_output(&path, text.as_bytes()),
+                None => write_stdout(text.as_bytes()),
+            }
+        }
         Command::Check { spec } => {
             let compiled = compile(&spec, &Options::default())?;
             let scene = compiled.scene();
@@ -304,7 +393,9 @@ fn run(command: Command) -> Result<(), Failure> {
                         specialize,
                         ..Options::default()
                     };
-                    Ok(lightc::emit::spirv_counts(&compile(&spec, &options)?.spirv()?))
+                    Ok(lightc::emit::spirv_counts(
+                        &compile(&spec, &options)?.spirv()?,
+                    ))
                 };
                 let (ours, all) = (count(Specialize::Full)?, count(Specialize::None)?);
                 let name = spec.file_name().map_or_else(
@@ -335,6 +426,14 @@ fn run(command: Command) -> Result<(), Failure> {
             let compiled = compile(&spec, &options)?;
             write_stdout(compiled.ir_text().as_bytes())
         }
+        #[cfg(feature = "gpu")]
+        Command::Validate {
+            spec,
+            target,
+            samples,
+            model_views,
+            own_shading,
+        } => validate(&spec, target, samples, model_views, own_shading),
         Command::Eval {
             spec,
             samples,
@@ -373,4 +472,62 @@ fn run(command: Command) -> Result<(), Failure> {
             write_stdout(out.as_bytes())
         }
     }
+}
+
+/// `lightc validate`: one summary line per target and frequency on stdout,
+/// the worst-samples table on failure; exit 1 when any sample is out of
+/// its bound (or misplaced), or when no driver can be opened.
+#[cfg(feature = "gpu")]
+fn validate(
+    spec: &Path,
+    target: ValidateTarget,
+    samples: usize,
+    model_views: usize,
+    own_shading: bool,
+) -> Result<(), Failure> {
+    use lightc::gpu::{Devices, Target as GpuTarget, ValidateOptions};
+    let scene = lightc::spec::load(spec).map_err(Failure::input)?;
+    let targets: Vec<GpuTarget> = match target {
+        ValidateTarget::Wgsl => vec![GpuTarget::Wgsl],
+        ValidateTarget::Spirv => vec![GpuTarget::SpirV],
+        ValidateTarget::Glsl => vec![GpuTarget::Glsl],
+        ValidateTarget::All => GpuTarget::ALL.to_vec(),
+    };
+    if samples < 3 || model_views == 0 {
+        return Err(Failure::usage(
+            "--samples must be at least 3 and --model-views at least 1",
+        ));
+    }
+    let options = ValidateOptions {
+        samples,
+        model_views,
+        both_shadings: !own_shading,
+        ..ValidateOptions::default()
+    };
+    let devices = Devices::new();
+    let mut adapters: Vec<String> = Vec::new();
+    let mut failed = false;
+    let mut out = String::new();
+    for &t in &targets {
+        let reports =
+            lightc::gpu::validate_scene(&scene, &Options::default(), &options, &devices, &[t])
+                .map_err(|e| Failure::input(format!("error: {}: {e}", t.name())))?;
+        for report in reports {
+            let adapter = format!("{:?}: {}", t.backend(), report.adapter);
+            if !adapters.contains(&adapter) {
+                out.push_str(&format!("adapter {adapter}\n"));
+                adapters.push(adapter);
+            }
+            failed |= !report.passed();
+            out.push_str(&report.details());
+        }
+    }
+    write_stdout(out.as_bytes())?;
+    if failed {
+        return Err(Failure::input(format!(
+            "error: {}: some samples are out of their bound",
+            spec.display()
+        )));
+    }
+    Ok(())
 }

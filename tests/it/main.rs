@@ -1,7 +1,10 @@
 //! The workspace's one integration-test binary (one link on two cores, not twenty).
 
 mod abi;
+mod bindings;
+mod brdf;
 mod golden;
+mod gpu;
 mod guards;
 mod reference;
 mod spec_errors;

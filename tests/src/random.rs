@@ -524,6 +524,44 @@ impl Coverage {
     }
 }
 
+/// Every parameter a scene could make dynamic.
+pub fn all_params(scene: &Scene) -> Vec<Param> {
+    let mut out = vec![Param::SceneAmbient];
+    let sides: &[Side] = if scene.back.is_some() {
+        &[Side::Front, Side::Back]
+    } else {
+        &[Side::Front]
+    };
+    for &side in sides {
+        for field in [
+            MaterialField::Ambient,
+            MaterialField::Diffuse,
+            MaterialField::Specular,
+            MaterialField::Emission,
+            MaterialField::Shininess,
+        ] {
+            out.push(Param::Material(side, field));
+        }
+    }
+    for index in 0..scene.lights.len() {
+        for field in [
+            LightField::Position,
+            LightField::Ambient,
+            LightField::Diffuse,
+            LightField::Specular,
+            LightField::SpotDirection,
+            LightField::SpotExponent,
+            LightField::SpotCutoff,
+            LightField::ConstantAttenuation,
+            LightField::LinearAttenuation,
+            LightField::QuadraticAttenuation,
+        ] {
+            out.push(Param::Light(index, field));
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -596,42 +634,4 @@ mod tests {
         }
         assert_eq!(coverage.missing(), Vec::<&str>::new(), "{coverage:#?}");
     }
-}
-
-/// Every parameter a scene could make dynamic.
-pub fn all_params(scene: &Scene) -> Vec<Param> {
-    let mut out = vec![Param::SceneAmbient];
-    let sides: &[Side] = if scene.back.is_some() {
-        &[Side::Front, Side::Back]
-    } else {
-        &[Side::Front]
-    };
-    for &side in sides {
-        for field in [
-            MaterialField::Ambient,
-            MaterialField::Diffuse,
-            MaterialField::Specular,
-            MaterialField::Emission,
-            MaterialField::Shininess,
-        ] {
-            out.push(Param::Material(side, field));
-        }
-    }
-    for index in 0..scene.lights.len() {
-        for field in [
-            LightField::Position,
-            LightField::Ambient,
-            LightField::Diffuse,
-            LightField::Specular,
-            LightField::SpotDirection,
-            LightField::SpotExponent,
-            LightField::SpotCutoff,
-            LightField::ConstantAttenuation,
-            LightField::LinearAttenuation,
-            LightField::QuadraticAttenuation,
-        ] {
-            out.push(Param::Light(index, field));
-        }
-    }
-    out
 }

@@ -10,7 +10,7 @@ mod locate;
 mod param;
 mod parse;
 mod raw;
-mod schema;
+pub(crate) mod schema;
 
 pub use check::check;
 pub use error::{SpecError, SpecErrorKind};
