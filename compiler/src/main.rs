@@ -105,6 +105,9 @@ enum Command {
         /// Check only the spec's own shading frequency.
         #[arg(long)]
         own_shading: bool,
+        /// Validate the general, everything-on shader instead.
+        #[arg(long)]
+        everything_on: bool,
     },
     /// Evaluate the lighting at samples, one `r,g,b,a` line per sample.
     Eval {
@@ -433,7 +436,18 @@ fn run(command: Command) -> Result<(), Failure> {
             samples,
             model_views,
             own_shading,
-        } => validate(&spec, target, samples, model_views, own_shading),
+            everything_on,
+        } => validate(
+            &spec,
+            target,
+            lightc::gpu::ValidateOptions {
+                samples,
+                model_views,
+                both_shadings: !own_shading,
+                ..lightc::gpu::ValidateOptions::default()
+            },
+            specialize(everything_on),
+        ),
         Command::Eval {
             spec,
             samples,
@@ -481,11 +495,10 @@ fn run(command: Command) -> Result<(), Failure> {
 fn validate(
     spec: &Path,
     target: ValidateTarget,
-    samples: usize,
-    model_views: usize,
-    own_shading: bool,
+    options: lightc::gpu::ValidateOptions,
+    specialize: Specialize,
 ) -> Result<(), Failure> {
-    use lightc::gpu::{Devices, Target as GpuTarget, ValidateOptions};
+    use lightc::gpu::{Devices, Target as GpuTarget};
     let scene = lightc::spec::load(spec).map_err(Failure::input)?;
     let targets: Vec<GpuTarget> = match target {
         ValidateTarget::Wgsl => vec![GpuTarget::Wgsl],
@@ -493,16 +506,14 @@ fn validate(
         ValidateTarget::Glsl => vec![GpuTarget::Glsl],
         ValidateTarget::All => GpuTarget::ALL.to_vec(),
     };
-    if samples < 3 || model_views == 0 {
+    if options.samples < 3 || options.model_views == 0 {
         return Err(Failure::usage(
             "--samples must be at least 3 and --model-views at least 1",
         ));
     }
-    let options = ValidateOptions {
-        samples,
-        model_views,
-        both_shadings: !own_shading,
-        ..ValidateOptions::default()
+    let compile_options = Options {
+        specialize,
+        ..Options::default()
     };
     let devices = Devices::new();
     let mut adapters: Vec<String> = Vec::new();
@@ -510,7 +521,7 @@ fn validate(
     let mut out = String::new();
     for &t in &targets {
         let reports =
-            lightc::gpu::validate_scene(&scene, &Options::default(), &options, &devices, &[t])
+            lightc::gpu::validate_scene(&scene, &compile_options, &options, &devices, &[t])
                 .map_err(|e| Failure::input(format!("error: {}: {e}", t.name())))?;
         for report in reports {
             let adapter = format!("{:?}: {}", t.backend(), report.adapter);

@@ -509,3 +509,105 @@ fn a_broken_colour_fails_the_check() {
         );
     }
 }
+
+#[test]
+fn everything_on_shaders_pass_too() {
+    // The general shader computes the same colours as the specialised one
+    // (tests/it/specialize.rs holds them together in the interpreter); here
+    // it runs on the drivers, held to the same interpreter.
+    let Some(devices) = devices() else { return };
+    print_adapters(&devices);
+    let options = ValidateOptions {
+        samples: 48,
+        model_views: 2,
+        triangles: 4,
+        both_shadings: true,
+    };
+    let compile = Options {
+        specialize: lightc::lighting::Specialize::None,
+        ..Options::default()
+    };
+    let mut tally = Tally::default();
+    for path in lightc_tests::spec_paths() {
+        let scene = lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        let reports = gpu::validate_scene(&scene, &compile, &options, &devices, &Target::ALL)
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        for report in &reports {
+            tally.add(&format!("{} (everything on)", path.display()), report);
+        }
+    }
+    tally.finish("everything-on specs");
+}
+
+#[test]
+fn dynamic_light_uniforms_take_several_values() {
+    // The seed's "multiple animated lights": the same compiled shader, its
+    // light parameters rewritten in the uniform buffer between draws, must
+    // match the interpreter given the same values every time.
+    let Some(devices) = devices() else { return };
+    print_adapters(&devices);
+    let mut rng = random::Rng::new(0xa_11_9e);
+    let mut tally = Tally::default();
+    let path = lightc_tests::workspace_root().join("specs/animated_lights.ron");
+    let animated = lightc::spec::load(&path).unwrap();
+    let mut scenes = vec![animated];
+    // And random scenes with every light parameter dynamic.
+    for _ in 0..12 {
+        let mut scene = random::scene(&mut rng);
+        scene.dynamic = random::all_params(&scene)
+            .into_iter()
+            .filter(|p| matches!(p, lightc::spec::Param::Light(..)))
+            .collect();
+        scenes.push(scene);
+    }
+    for (k, scene) in scenes.iter().enumerate() {
+        let compiled = lightc::compile(scene, &Options::default()).unwrap();
+        assert!(!compiled.params().is_empty());
+        let samples: Vec<Sample> = (0..24)
+            .map(|_| {
+                let (position, normal) = random::sample(&mut rng);
+                Sample { position, normal }
+            })
+            .collect();
+        // Four values for every parameter: the spec's, then three others
+        // taken from random scenes' lights (positions orbit, colours change,
+        // a light may turn directional or into a spot).
+        let mut uniforms = vec![compiled.default_uniforms()];
+        for _ in 0..3 {
+            let other = random::scene(&mut rng);
+            let mut target = scene.clone();
+            for (i, light) in target.lights.iter_mut().enumerate() {
+                let donor = &other.lights[i % other.lights.len()];
+                *light = lightc::Light { ..donor.clone() };
+            }
+            let mut u = compiled.default_uniforms();
+            u.params = compiled.params().iter().map(|p| p.value(&target)).collect();
+            uniforms.push(u);
+        }
+        // The values must change what the shader computes, or this checks nothing.
+        let probe = samples[0];
+        let colours: Vec<[f64; 4]> = uniforms
+            .iter()
+            .map(|u| compiled.eval_with(&probe, lightc::Face::Front, lightc::Precision::F64, u))
+            .collect();
+        assert!(
+            colours.windows(2).any(|w| w[0] != w[1]),
+            "scene {k}: the parameter values do not change the colour"
+        );
+        let plan = Plan::new(
+            &compiled,
+            &samples,
+            &uniforms,
+            PlanOptions {
+                points: true,
+                triangles: 4,
+            },
+        );
+        for target in Target::ALL {
+            let report = gpu::validate(&compiled, &plan, &devices, target)
+                .unwrap_or_else(|e| panic!("scene {k}: {e}"));
+            tally.add(&format!("dynamic scene {k}"), &report);
+        }
+    }
+    tally.finish("dynamic light uniforms");
+}
