@@ -20,11 +20,15 @@
 //! which evaluates every term for every light and folds nothing: the
 //! baseline the specialisation is measured against. Both compute the same
 //! colours.
+//!
+//! The `Fast` accuracy tier (`docs/accuracy.md`) swaps three operations:
+//! `normalize` without overflow scaling, `schlick_pow` for `pow`, and
+//! no renormalisation of interpolated per-fragment normals.
 
 use crate::ir::{
     Binary, Builder, Builtin, Const, Expr, Handle, Input, ParamDecl, Program, Unary, Uniform,
 };
-use crate::spec::{LightField, MaterialField, Model, Param, Scene, Shading, Side};
+use crate::spec::{Accuracy, LightField, MaterialField, Model, Param, Scene, Shading, Side};
 
 /// The smallest attenuation denominator: f32's least positive normal.
 pub const MIN_ATTENUATION_DENOMINATOR: f64 = f32::MIN_POSITIVE as f64;
@@ -67,6 +71,7 @@ pub fn build(scene: &Scene, options: BuildOptions) -> Program {
         b: Builder::new(!general),
         scene,
         general,
+        fast: scene.accuracy == Accuracy::Fast,
         params: scene
             .dynamic
             .iter()
@@ -84,6 +89,8 @@ struct Lighting<'a> {
     b: Builder,
     scene: &'a Scene,
     general: bool,
+    /// The `Fast` tier's operations (`docs/accuracy.md`).
+    fast: bool,
     params: Vec<ParamDecl>,
 }
 
@@ -192,8 +199,11 @@ impl Lighting<'_> {
         let clip = b.mul(projection, eye4);
         let eye = b.swizzle(eye4, &[0, 1, 2]);
         let mut n = b.mul(normal_matrix, normal);
-        if self.scene.normalize {
-            n = safe_normalize(b, n);
+        // The Fast tier normalises per-fragment normals once, per vertex,
+        // and interpolates them without renormalising.
+        let fast_per_fragment = self.fast && self.scene.shading == Shading::PerFragment;
+        if self.scene.normalize || fast_per_fragment {
+            n = normalize(b, n, self.fast);
         }
 
         let two_side = self.scene.two_side || self.general;
@@ -216,8 +226,10 @@ impl Lighting<'_> {
             }
             Shading::PerFragment => {
                 let eye = self.b.push(Expr::Varying(eye));
-                let n = self.b.push(Expr::Varying(n));
-                let n = safe_normalize(&mut self.b, n);
+                let mut n = self.b.push(Expr::Varying(n));
+                if !self.fast {
+                    n = normalize(&mut self.b, n, false);
+                }
                 if two_side {
                     // One evaluation with the face's normal and material, not two.
                     let use_front = self.use_front();
@@ -275,12 +287,12 @@ impl Lighting<'_> {
         let to_eye = match (self.scene.local_viewer, self.flag(self.scene.local_viewer)) {
             (_, Some(local)) => {
                 let away = self.b.unary(Unary::Neg, eye);
-                let local_eye = safe_normalize(&mut self.b, away);
+                let local_eye = normalize(&mut self.b, away, self.fast);
                 self.b.select(local, local_eye, infinite)
             }
             (true, None) => {
                 let away = self.b.unary(Unary::Neg, eye);
-                safe_normalize(&mut self.b, away)
+                normalize(&mut self.b, away, self.fast)
             }
             (false, None) => infinite,
         };
@@ -315,7 +327,7 @@ impl Lighting<'_> {
                 let lobe = match self.scene.model {
                     Model::BlinnPhong => {
                         let h = b.add(vp, to_eye);
-                        let h = safe_normalize(b, h);
+                        let h = normalize(b, h, self.fast);
                         b.dot(n, h)
                     }
                     Model::Phong => {
@@ -326,7 +338,7 @@ impl Lighting<'_> {
                     Model::Lambert => unreachable!("Lambert has no specular term"),
                 };
                 let lobe = b.max(lobe, zero);
-                let power = gl_pow(b, lobe, m.shininess);
+                let power = power(b, lobe, m.shininess, self.fast);
                 let lit = b.binary(Binary::Greater, n_dot_vp, zero);
                 let f_power = b.select(lit, power, zero);
                 specular = b.mul(f_power, specular_color.h);
@@ -388,7 +400,7 @@ impl Lighting<'_> {
 
         if let Some(p) = position.known {
             if p[3] == 0.0 {
-                return (safe_normalize(b, xyz), None);
+                return (normalize(b, xyz, self.fast), None);
             }
         }
         let w = b.swizzle(position.h, &[3]);
@@ -408,7 +420,7 @@ impl Lighting<'_> {
 
         let constant_only = k1.is_known_zero(1) && k2.is_known_zero(1);
         let (vp, attenuation) = if constant_only {
-            let vp = safe_normalize(b, to_light);
+            let vp = normalize(b, to_light, self.fast);
             let attenuation = match k0.known {
                 Some(k) => {
                     let a = 1.0 / k[0].max(MIN_ATTENUATION_DENOMINATOR);
@@ -422,7 +434,7 @@ impl Lighting<'_> {
             };
             (vp, attenuation)
         } else {
-            let (vp, d) = safe_normalize_with_length(b, to_light);
+            let (vp, d) = normalize_with_length(b, to_light, self.fast);
             // k0 + d (k1 + k2 d)
             let k2d = b.mul(k2.h, d);
             let inner = b.add(k1.h, k2d);
@@ -438,7 +450,7 @@ impl Lighting<'_> {
         };
         match directional {
             Some(d) => {
-                let direction = safe_normalize(b, xyz);
+                let direction = normalize(b, xyz, self.fast);
                 let vp = b.select(d, direction, vp);
                 let attenuation = attenuation.map(|a| b.select(d, one, a));
                 (vp, attenuation)
@@ -464,7 +476,7 @@ impl Lighting<'_> {
                 b.vec3([-x / len, -y / len, -z / len])
             }
             None => {
-                let s = safe_normalize(b, direction.h);
+                let s = normalize(b, direction.h, self.fast);
                 b.unary(Unary::Neg, s)
             }
         };
@@ -473,7 +485,7 @@ impl Lighting<'_> {
         let zero = b.scalar(0.0);
         // Inside the cone the cosine is at least cos(cutoff) ≥ 0, and glpow's
         // own `x > 0` test covers the edge, so no clamp is needed.
-        let power = gl_pow(b, cosine, exponent);
+        let power = power(b, cosine, exponent, self.fast);
         let spot = b.select(inside, power, zero);
         if cutoff.known.is_some() {
             return Some(spot);
@@ -482,6 +494,15 @@ impl Lighting<'_> {
         let one = b.scalar(1.0);
         let none = b.binary(Binary::Less, cutoff.h, zero);
         Some(b.select(none, one, spot))
+    }
+}
+
+/// `x^s` for `x ≥ 0`, by the tier's method.
+fn power(b: &mut Builder, x: Handle, s: Term, fast: bool) -> Handle {
+    if fast {
+        schlick_pow(b, x, s)
+    } else {
+        gl_pow(b, x, s)
     }
 }
 
@@ -502,6 +523,67 @@ fn gl_pow(b: &mut Builder, x: Handle, s: Term) -> Handle {
     // may be 0.
     let flat = b.binary(Binary::LessEqual, s.h, zero);
     b.select(flat, one, power)
+}
+
+/// Schlick's rational approximation of `x^s` on [0, 1]:
+/// `x / (s − s x + x)`, computed as `x / (s + x (1 − s))`.
+///
+/// It is exact at `x = 0` and `x = 1`, keeps `0^0 = 1` (for `s = 0` it is
+/// `x / x`), and costs a multiply-add and a division instead of `pow`'s
+/// `exp2` and `log2`. `x` is first limited to 1: above it the denominator
+/// can vanish for `s > 1`, and a non-unit normal (GL without `normalize`)
+/// can give `x > 1`; the tier's error tables measure what that costs.
+fn schlick_pow(b: &mut Builder, x: Handle, s: Term) -> Handle {
+    let one = b.scalar(1.0);
+    let zero = b.scalar(0.0);
+    if s.is_known_zero(1) {
+        return one;
+    }
+    let x = b.binary(Binary::Min, x, one);
+    let one_minus_s = b.sub(one, s.h);
+    let slope = b.mul(x, one_minus_s);
+    let denominator = b.add(s.h, slope);
+    let power = b.div(x, denominator);
+    if s.known.is_some() {
+        return power;
+    }
+    // A run-time exponent may be 0, where 0 / 0 stands for 0^0 = 1.
+    let flat = b.binary(Binary::LessEqual, s.h, zero);
+    b.select(flat, one, power)
+}
+
+/// `v / |v|`, or 0 for `v = 0`, by the tier's method.
+fn normalize(b: &mut Builder, v: Handle, fast: bool) -> Handle {
+    if fast {
+        fast_normalize_with_length(b, v).0
+    } else {
+        safe_normalize(b, v)
+    }
+}
+
+/// [`normalize`] and `|v|`.
+fn normalize_with_length(b: &mut Builder, v: Handle, fast: bool) -> (Handle, Handle) {
+    if fast {
+        fast_normalize_with_length(b, v)
+    } else {
+        safe_normalize_with_length(b, v)
+    }
+}
+
+/// `v · inverseSqrt(max(v·v, 2⁻¹²⁶))` and `|v| = (v·v) · inverseSqrt(…)`.
+///
+/// Zero for `v = 0` (0 times a finite number), but without the overflow
+/// scaling of [`safe_normalize`]: `v·v` overflows f32 for `|v|` above
+/// about 1.8e19 (the direction then becomes 0) and underflows below about
+/// 1e-19; the `Fast` tier trades those extremes for two operations fewer.
+fn fast_normalize_with_length(b: &mut Builder, v: Handle) -> (Handle, Handle) {
+    let squared = b.dot(v, v);
+    let floor = b.scalar(MIN_ATTENUATION_DENOMINATOR);
+    let squared_floored = b.max(squared, floor);
+    let inverse = b.unary(Unary::InverseSqrt, squared_floored);
+    let unit = b.mul(v, inverse);
+    let length = b.mul(squared, inverse);
+    (unit, length)
 }
 
 /// `v / |v|`, or 0 for `v = 0`, computed without overflow or underflow.

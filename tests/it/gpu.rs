@@ -17,7 +17,7 @@ use lightc_tests::random;
 
 /// One device per backend for the whole test binary, and one GPU test at
 /// a time on it (2 cores, and lavapipe threads of its own).
-fn devices() -> Option<std::sync::MutexGuard<'static, Devices>> {
+pub(crate) fn devices() -> Option<std::sync::MutexGuard<'static, Devices>> {
     static DEVICES: OnceLock<Mutex<Devices>> = OnceLock::new();
     let guard = DEVICES
         .get_or_init(|| Mutex::new(Devices::new()))
@@ -610,4 +610,38 @@ fn dynamic_light_uniforms_take_several_values() {
         }
     }
     tally.finish("dynamic light uniforms");
+}
+
+#[test]
+fn fast_tier_shaders_pass_too() {
+    // The Fast tier's own operations (inverseSqrt, Schlick's power) are in
+    // the IR, so the GPU is held to the interpreter of the Fast program.
+    let Some(devices) = devices() else { return };
+    print_adapters(&devices);
+    let options = ValidateOptions {
+        samples: 48,
+        model_views: 2,
+        triangles: 4,
+        both_shadings: true,
+    };
+    let mut tally = Tally::default();
+    for path in lightc_tests::spec_paths() {
+        let scene = lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        let scene = Scene {
+            accuracy: lightc::Accuracy::Fast,
+            ..scene
+        };
+        let reports = gpu::validate_scene(
+            &scene,
+            &Options::default(),
+            &options,
+            &devices,
+            &Target::ALL,
+        )
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        for report in &reports {
+            tally.add(&format!("{} (Fast)", path.display()), report);
+        }
+    }
+    tally.finish("Fast-tier specs");
 }

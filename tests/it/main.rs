@@ -1,6 +1,7 @@
 //! The workspace's one integration-test binary (one link on two cores, not twenty).
 
 mod abi;
+mod accuracy;
 mod bindings;
 mod brdf;
 mod golden;

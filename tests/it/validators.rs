@@ -21,8 +21,8 @@ const GLSL_VERSIONS: [GlslVersion; 3] = [
     GlslVersion::Desktop(450),
 ];
 
-/// Every spec, in each shading frequency, compiled three ways: specialised,
-/// everything on, and with every parameter dynamic.
+/// Every spec, in each shading frequency, compiled four ways: specialised,
+/// everything on, with every parameter dynamic, and in the `Fast` tier.
 fn all_variants() -> Vec<(String, Compiled)> {
     let mut out = Vec::new();
     for path in lightc_tests::spec_paths() {
@@ -35,10 +35,15 @@ fn all_variants() -> Vec<(String, Compiled)> {
             };
             let mut dynamic = scene.clone();
             dynamic.dynamic = lightc_tests::random::all_params(&scene);
+            let fast = lightc::Scene {
+                accuracy: lightc::Accuracy::Fast,
+                ..scene.clone()
+            };
             for (variant, scene, specialize) in [
                 ("specialised", &scene, Specialize::Full),
                 ("everything-on", &scene, Specialize::None),
                 ("all-dynamic", &dynamic, Specialize::Full),
+                ("fast", &fast, Specialize::Full),
             ] {
                 let options = Options {
                     specialize,

@@ -91,6 +91,7 @@ pub fn scene(rng: &mut Rng) -> Scene {
         dynamic: Vec::new(),
         shading: rng.pick(&[Shading::PerVertex, Shading::PerFragment]),
         model: rng.pick(&[Model::BlinnPhong, Model::Phong, Model::Lambert]),
+        accuracy: lightc::Accuracy::Exact,
         local_viewer: rng.chance(0.5),
         two_side,
         separate_specular: rng.chance(0.5),

@@ -19,6 +19,8 @@ pub trait Real:
 {
     /// 0.
     const ZERO: Self;
+    /// 1.
+    const ONE: Self;
     /// 2.
     const TWO: Self;
     /// Rounds an f64 to this precision.
@@ -41,6 +43,7 @@ macro_rules! real {
     ($t:ty) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
+            const ONE: Self = 1.0;
             const TWO: Self = 2.0;
             fn of(x: f64) -> Self {
                 x as $t

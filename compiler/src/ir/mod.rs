@@ -281,6 +281,8 @@ pub enum Unary {
     Abs,
     /// `sqrt(x)`, component-wise.
     Sqrt,
+    /// `inverseSqrt(x) = 1 / sqrt(x)`, component-wise.
+    InverseSqrt,
     /// `x / length(x)` of a vector.
     Normalize,
     /// `length(x)` of a vector: a scalar.

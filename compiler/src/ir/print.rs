@@ -59,6 +59,7 @@ fn op_name(expr: &Expr) -> String {
             Unary::Abs => "abs",
             Unary::Sqrt => "sqrt",
             Unary::Normalize => "normalize",
+            Unary::InverseSqrt => "inverse_sqrt",
             Unary::Length => "length",
         }
         .into(),

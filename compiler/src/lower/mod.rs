@@ -435,6 +435,7 @@ impl<'a> FunctionLowerer<'a> {
                     Unary::Abs => MathFunction::Abs,
                     Unary::Sqrt => MathFunction::Sqrt,
                     Unary::Normalize => MathFunction::Normalize,
+                    Unary::InverseSqrt => MathFunction::InverseSqrt,
                     Unary::Length => MathFunction::Length,
                 };
                 self.emitted(Expression::Math {

@@ -41,6 +41,20 @@ pub enum Model {
     Lambert,
 }
 
+/// How the shader trades accuracy for speed (`docs/accuracy.md`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Deserialize)]
+pub enum Accuracy {
+    /// Full f32 with every guard: GL's value to within f32 rounding
+    /// everywhere, at every extreme the guards cover.
+    #[default]
+    Exact,
+    /// Cheaper operations with measured error: `inverseSqrt`
+    /// normalisation without overflow scaling, Schlick's rational
+    /// approximation of the powers, and no renormalisation of the
+    /// interpolated normal.
+    Fast,
+}
+
 /// A material: GL's `glMaterialfv` state for one face.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Material {
@@ -142,6 +156,8 @@ pub struct Scene {
     pub shading: Shading,
     /// The specular model.
     pub model: Model,
+    /// The accuracy tier.
+    pub accuracy: Accuracy,
     /// `GL_LIGHT_MODEL_LOCAL_VIEWER`.
     pub local_viewer: bool,
     /// `GL_LIGHT_MODEL_TWO_SIDE`.
@@ -186,6 +202,7 @@ impl Default for Scene {
         Scene {
             shading: Shading::PerVertex,
             model: Model::BlinnPhong,
+            accuracy: Accuracy::Exact,
             local_viewer: false,
             two_side: false,
             separate_specular: false,

@@ -79,6 +79,7 @@ fn resolve(raw: RawScene) -> Scene {
     Scene {
         shading: raw.shading.unwrap_or(defaults.shading),
         model: raw.model.unwrap_or(defaults.model),
+        accuracy: raw.accuracy.unwrap_or(defaults.accuracy),
         local_viewer: raw.local_viewer.unwrap_or(defaults.local_viewer),
         two_side: raw.two_side.unwrap_or(defaults.two_side),
         separate_specular: raw.separate_specular.unwrap_or(defaults.separate_specular),

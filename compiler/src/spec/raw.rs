@@ -13,6 +13,8 @@ pub struct RawScene {
     pub shading: Option<super::Shading>,
     /// `BlinnPhong`, `Phong` or `Lambert`.
     pub model: Option<super::Model>,
+    /// `Exact` or `Fast`.
+    pub accuracy: Option<super::Accuracy>,
     /// `GL_LIGHT_MODEL_LOCAL_VIEWER`.
     pub local_viewer: Option<bool>,
     /// `GL_LIGHT_MODEL_TWO_SIDE`.

@@ -18,6 +18,8 @@ pub(crate) enum Shape {
     Shading,
     /// `model`.
     Model,
+    /// `accuracy`.
+    Accuracy,
     /// A flag.
     Bool,
     /// An RGBA colour.
@@ -92,6 +94,7 @@ impl Shape {
             Shape::Light => "a light",
             Shape::Shading => "a shading mode",
             Shape::Model => "a lighting model",
+            Shape::Accuracy => "an accuracy tier",
             Shape::Bool => "a boolean",
             Shape::Colour => "a colour",
             Shape::Position => "a position",
@@ -114,6 +117,7 @@ impl Shape {
             Shape::Light => "a light `(position: ..., diffuse: ..., ...)`".into(),
             Shape::Shading => "`PerVertex` or `PerFragment`".into(),
             Shape::Model => "`BlinnPhong`, `Phong` or `Lambert`".into(),
+            Shape::Accuracy => "`Exact` or `Fast`".into(),
             Shape::Bool => "`true` or `false`".into(),
             Shape::Colour => "4 numbers `(r, g, b, a)`".into(),
             Shape::Position => "4 numbers `(x, y, z, w)`, w = 0 for a directional light".into(),
@@ -179,6 +183,7 @@ fn child(shape: Shape, step: Step<'_>) -> Option<Shape> {
         (Scene, Step::Field(name)) => match name {
             "shading" => Shading,
             "model" => Model,
+            "accuracy" => Accuracy,
             "local_viewer" | "two_side" | "separate_specular" | "normalize" => Bool,
             "scene_ambient" => Colour,
             "model_view" => Matrix,
