@@ -109,6 +109,30 @@ enum Command {
         #[arg(long)]
         everything_on: bool,
     },
+    /// Render a lit sphere with the spec's shaders on a real driver and
+    /// write it as a PNG; with --sheet, several specs side by side, labelled.
+    #[cfg(feature = "gpu")]
+    Preview {
+        /// The spec files (RON); more than one needs --sheet.
+        #[arg(required = true)]
+        specs: Vec<PathBuf>,
+        /// The PNG to write.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Each sphere's image side, in pixels.
+        #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u32).range(16..=4096))]
+        size: u32,
+        /// Lay the specs out side by side, each labelled with its file name.
+        #[arg(long)]
+        sheet: bool,
+        /// Which shaders to run: WGSL and SPIR-V on Vulkan, GLSL on GL.
+        #[arg(long, value_enum, default_value = "wgsl")]
+        target: PreviewTarget,
+        /// Keep the spec's own model_view instead of placing the sphere at
+        /// z = -3 in front of the eye (the lights are in eye space either way).
+        #[arg(long)]
+        spec_model_view: bool,
+    },
     /// Evaluate the lighting at samples, one `r,g,b,a` line per sample.
     Eval {
         /// The spec file (RON).
@@ -137,6 +161,14 @@ enum ValidateTarget {
     Spirv,
     Glsl,
     All,
+}
+
+#[cfg(feature = "gpu")]
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum PreviewTarget {
+    Wgsl,
+    Spirv,
+    Glsl,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -448,6 +480,15 @@ fn run(command: Command) -> Result<(), Failure> {
             },
             specialize(everything_on),
         ),
+        #[cfg(feature = "gpu")]
+        Command::Preview {
+            specs,
+            output,
+            size,
+            sheet,
+            target,
+            spec_model_view,
+        } => preview(&specs, &output, size, sheet, target, spec_model_view),
         Command::Eval {
             spec,
             samples,
@@ -541,4 +582,79 @@ fn validate(
         )));
     }
     Ok(())
+}
+
+/// `lightc preview`: renders each spec's sphere and writes one PNG, or with
+/// `--sheet` all of them side by side, labelled with their file names.
+/// Every spec is checked before a driver is opened; exit 1 for a bad spec,
+/// a driver that cannot be opened or an output that cannot be written.
+#[cfg(feature = "gpu")]
+fn preview(
+    specs: &[PathBuf],
+    output: &Path,
+    size: u32,
+    sheet: bool,
+    target: PreviewTarget,
+    spec_model_view: bool,
+) -> Result<(), Failure> {
+    use lightc::gpu::preview::{self, PreviewOptions, View};
+    use lightc::gpu::{Gpu, Target as GpuTarget};
+    if specs.len() > 1 && !sheet {
+        return Err(Failure::usage(
+            "several specs make a sheet: add --sheet, or give one spec",
+        ));
+    }
+    let target = match target {
+        PreviewTarget::Wgsl => GpuTarget::Wgsl,
+        PreviewTarget::Spirv => GpuTarget::SpirV,
+        PreviewTarget::Glsl => GpuTarget::Glsl,
+    };
+    let options = PreviewOptions {
+        size,
+        target,
+        view: if spec_model_view {
+            View::Spec
+        } else {
+            View::Standard
+        },
+        ..PreviewOptions::default()
+    };
+    let compiled = specs
+        .iter()
+        .map(|spec| compile(spec, &Options::default()))
+        .collect::<Result<Vec<_>, _>>()?;
+    let gpu = Gpu::new(target.backend()).map_err(|e| Failure::input(format!("error: {e}")))?;
+    let mut cells = Vec::new();
+    for (spec, compiled) in specs.iter().zip(&compiled) {
+        let image = preview::render(compiled, &gpu, &options)
+            .map_err(|e| Failure::input(format!("error: {}: {e}", spec.display())))?;
+        let label = spec.file_stem().map_or_else(
+            || spec.display().to_string(),
+            |s| s.to_string_lossy().into_owned(),
+        );
+        cells.push((label, image));
+    }
+    let image = match cells.pop() {
+        Some((_, image)) if !sheet => image,
+        Some(last) => {
+            cells.push(last);
+            preview::sheet(&cells)
+        }
+        None => return Err(Failure::usage("no spec to preview")),
+    };
+    let png = image
+        .encode_png()
+        .map_err(|e| Failure::input(format!("error: cannot encode {}: {e}", output.display())))?;
+    write_output(output, &png)?;
+    write_stdout(
+        format!(
+            "wrote {} ({}x{}, {} on {})\n",
+            output.display(),
+            image.width,
+            image.height,
+            target.name(),
+            gpu.adapter_name()
+        )
+        .as_bytes(),
+    )
 }

@@ -340,3 +340,63 @@ fn bindings_to_stdout_and_to_a_file() {
     let out = lightc(&["bindings", "specs/gl_defaults.ron", "--target", "hlsl"]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[cfg(feature = "gpu")]
+#[test]
+fn preview_exit_codes_and_a_sheet() {
+    let png = scratch("preview.png");
+    let png = png.to_str().unwrap();
+    // A bad spec is reported, located, before any driver is opened.
+    let bad = scratch("bad-preview.ron");
+    std::fs::write(&bad, "Scene(\n    lights: [(spot_cutoff: 95.0)],\n)\n").unwrap();
+    let out = lightc(&[
+        "preview",
+        "specs/plastic.ron",
+        bad.to_str().unwrap(),
+        "--sheet",
+        "-o",
+        png,
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        stderr(&out).contains("bad-preview.ron:2:"),
+        "{}",
+        stderr(&out)
+    );
+    // Usage: several specs without --sheet, no -o, a size out of range.
+    let usage = [
+        &["preview", "specs/plastic.ron", "specs/brass.ron", "-o", png][..],
+        &["preview", "specs/plastic.ron"],
+        &["preview", "specs/plastic.ron", "-o", png, "--size", "8"],
+        &[
+            "preview",
+            "specs/plastic.ron",
+            "-o",
+            png,
+            "--target",
+            "hlsl",
+        ],
+    ];
+    for args in usage {
+        assert_eq!(lightc(args).status.code(), Some(2), "{args:?}");
+    }
+    if std::env::var("LIGHTC_SKIP_GPU").is_ok_and(|v| v == "1") {
+        eprintln!("SKIPPED: the preview render (LIGHTC_SKIP_GPU=1)");
+        return;
+    }
+    // Two 32-pixel cells side by side, a 13-pixel label strip under them.
+    let out = lightc(&[
+        "preview",
+        "specs/plastic.ron",
+        "specs/ebony.ron",
+        "--sheet",
+        "--size",
+        "32",
+        "-o",
+        png,
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let bytes = std::fs::read(png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    assert_eq!(&bytes[16..24], &[0, 0, 0, 64, 0, 0, 0, 45]);
+}

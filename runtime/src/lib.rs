@@ -257,7 +257,6 @@ pub struct Pipeline {
 #[derive(Debug)]
 pub struct Frame {
     pipeline: wgpu::RenderPipeline,
-    depth: Depth,
     size: Size,
     vertex_buffer: wgpu::Buffer,
     index_buffer: Option<wgpu::Buffer>,
@@ -555,7 +554,8 @@ impl Gpu {
     /// coordinates).
     ///
     /// With `indices`, each draw's range indexes them; without, it names
-    /// vertices directly.
+    /// vertices directly. It is [`Gpu::frame`], one [`Gpu::draw`] and
+    /// [`Gpu::read`].
     pub fn render(
         &self,
         pipeline: &Pipeline,
@@ -564,6 +564,23 @@ impl Gpu {
         indices: Option<&[u32]>,
         draws: &[Draw],
     ) -> Result<Vec<[f32; 4]>, RuntimeError> {
+        let frame = self.frame(pipeline, size, vertices, indices, draws)?;
+        self.draw(&frame, 1)?;
+        self.read(&frame)
+    }
+
+    /// Sets up a render once: uploads the vertices, indices and each draw's
+    /// uniform block, and creates the `size` colour target (a depth buffer
+    /// too, when the pipeline tests depth) and its readback buffer. Nothing
+    /// is drawn until [`Gpu::draw`].
+    pub fn frame(
+        &self,
+        pipeline: &Pipeline,
+        size: Size,
+        vertices: &[Vertex],
+        indices: Option<&[u32]>,
+        draws: &[Draw],
+    ) -> Result<Frame, RuntimeError> {
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let device = &self.device;
         let mut vertex_bytes = Vec::with_capacity(vertices.len() * VERTEX_STRIDE as usize);
@@ -606,13 +623,14 @@ impl Gpu {
                 }),
             }],
         });
+        let extent = wgpu::Extent3d {
+            width: size.width,
+            height: size.height,
+            depth_or_array_layers: 1,
+        };
         let texture = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("target"),
-            size: wgpu::Extent3d {
-                width: size.width,
-                height: size.height,
-                depth_or_array_layers: 1,
-            },
+            size: extent,
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
@@ -621,6 +639,20 @@ impl Gpu {
             view_formats: &[],
         });
         let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+        let depth_view = (pipeline.depth == Depth::Test).then(|| {
+            device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some("depth"),
+                    size: extent,
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: DEPTH_FORMAT,
+                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    view_formats: &[],
+                })
+                .create_view(&wgpu::TextureViewDescriptor::default())
+        });
         let row_bytes = wgpu::util::align_to(size.width * 16, wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
         let readback = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
@@ -628,15 +660,54 @@ impl Gpu {
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("render"),
-        });
+        self.check("setting up the frame", pollster::block_on(scope.pop()))?;
+        Ok(Frame {
+            pipeline: pipeline.pipeline.clone(),
+            size,
+            vertex_buffer,
+            index_buffer,
+            bind_group,
+            stride,
+            ranges: draws.iter().map(|d| d.range.clone()).collect(),
+            texture,
+            view,
+            depth_view,
+            readback,
+            row_bytes,
+        })
+    }
+
+    /// Clears the frame's target to [`CLEAR`] (and its depth to 1), draws
+    /// its draws `repeats` times over in one render pass and one submission,
+    /// and waits until the queue has finished. Returns the wall time from
+    /// encoding to completion: with a large target and many repeats, the
+    /// fragment work dominates it (a benchmark's measure).
+    pub fn draw(&self, frame: &Frame, repeats: u32) -> Result<std::time::Duration, RuntimeError> {
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let start = std::time::Instant::now();
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("draw"),
+            });
         {
             let [r, g, b, a] = CLEAR.map(f64::from);
+            let depth_stencil_attachment =
+                frame
+                    .depth_view
+                    .as_ref()
+                    .map(|view| wgpu::RenderPassDepthStencilAttachment {
+                        view,
+                        depth_ops: Some(wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(1.0),
+                            store: wgpu::StoreOp::Discard,
+                        }),
+                        stencil_ops: None,
+                    });
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("lightc"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &view,
+                    view: &frame.view,
                     depth_slice: None,
                     resolve_target: None,
                     ops: wgpu::Operations {
@@ -644,37 +715,61 @@ impl Gpu {
                         store: wgpu::StoreOp::Store,
                     },
                 })],
-                depth_stencil_attachment: None,
+                depth_stencil_attachment,
                 timestamp_writes: None,
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            pass.set_pipeline(&pipeline.pipeline);
-            pass.set_vertex_buffer(0, vertex_buffer.slice(..));
-            if let Some(index_buffer) = &index_buffer {
+            pass.set_pipeline(&frame.pipeline);
+            pass.set_vertex_buffer(0, frame.vertex_buffer.slice(..));
+            if let Some(index_buffer) = &frame.index_buffer {
                 pass.set_index_buffer(index_buffer.slice(..), wgpu::IndexFormat::Uint32);
             }
-            for (i, draw) in draws.iter().enumerate() {
-                if draw.range.is_empty() {
-                    continue;
-                }
-                pass.set_bind_group(TRANSFORMS_GROUP, &bind_group, &[(i * stride) as u32]);
-                if index_buffer.is_some() {
-                    pass.draw_indexed(draw.range.clone(), 0, 0..1);
-                } else {
-                    pass.draw(draw.range.clone(), 0..1);
+            for _ in 0..repeats {
+                for (i, range) in frame.ranges.iter().enumerate() {
+                    if range.is_empty() {
+                        continue;
+                    }
+                    let offset = (i * frame.stride) as u32;
+                    pass.set_bind_group(TRANSFORMS_GROUP, &frame.bind_group, &[offset]);
+                    if frame.index_buffer.is_some() {
+                        pass.draw_indexed(range.clone(), 0, 0..1);
+                    } else {
+                        pass.draw(range.clone(), 0..1);
+                    }
                 }
             }
         }
+        self.queue.submit([encoder.finish()]);
+        self.check("drawing", pollster::block_on(scope.pop()))?;
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RuntimeError::Wgpu {
+                stage: "waiting for the draws",
+                message: e.to_string(),
+            })?;
+        Ok(start.elapsed())
+    }
+
+    /// Reads the frame's target back, row by row from the top (pixel
+    /// `(x, y)` is at `y * width + x`), as the last [`Gpu::draw`] left it.
+    pub fn read(&self, frame: &Frame) -> Result<Vec<[f32; 4]>, RuntimeError> {
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let (size, row_bytes) = (frame.size, frame.row_bytes);
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("readback"),
+            });
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
-                texture: &texture,
+                texture: &frame.texture,
                 mip_level: 0,
                 origin: wgpu::Origin3d::ZERO,
                 aspect: wgpu::TextureAspect::All,
             },
             wgpu::TexelCopyBufferInfo {
-                buffer: &readback,
+                buffer: &frame.readback,
                 layout: wgpu::TexelCopyBufferLayout {
                     offset: 0,
                     bytes_per_row: Some(row_bytes),
@@ -688,13 +783,13 @@ impl Gpu {
             },
         );
         self.queue.submit([encoder.finish()]);
-        self.check("drawing", pollster::block_on(scope.pop()))?;
-        let slice = readback.slice(..);
+        self.check("reading back", pollster::block_on(scope.pop()))?;
+        let slice = frame.readback.slice(..);
         let (sender, receiver) = std::sync::mpsc::channel();
         slice.map_async(wgpu::MapMode::Read, move |result| {
             let _ = sender.send(result);
         });
-        device
+        self.device
             .poll(wgpu::PollType::wait_indefinitely())
             .map_err(|e| RuntimeError::Readback(e.to_string()))?;
         receiver
@@ -717,14 +812,14 @@ impl Gpu {
                 }
             }
         }
-        readback.unmap();
-        let _ = pipeline.topology;
+        frame.readback.unmap();
         Ok(pixels)
     }
 
-    /// Builds a pipeline and renders an indexed triangle mesh with one
-    /// uniform block (e.g. [`Transforms::to_bytes`], or lightc's
-    /// `Compiled::uniform_bytes`): the call a previewer or benchmark wants.
+    /// Builds a depth-tested pipeline and renders an indexed triangle mesh
+    /// with one uniform block (e.g. [`Transforms::to_bytes`], or lightc's
+    /// `Compiled::uniform_bytes`): the call a previewer wants. Both faces
+    /// are drawn; the nearest fragment wins ([`Depth::Test`]).
     pub fn render_triangles(
         &self,
         shaders: &Shaders,
@@ -733,7 +828,7 @@ impl Gpu {
         uniforms: &[u8],
         size: Size,
     ) -> Result<Vec<[f32; 4]>, RuntimeError> {
-        let pipeline = self.pipeline(shaders, Topology::Triangles)?;
+        let pipeline = self.pipeline_with(shaders, Topology::Triangles, Depth::Test)?;
         let draw = Draw {
             uniforms: uniforms.to_vec(),
             range: 0..indices.len() as u32,
@@ -804,5 +899,22 @@ impl Pipeline {
     /// The primitive topology the pipeline draws.
     pub fn topology(&self) -> Topology {
         self.topology
+    }
+
+    /// Whether the pipeline tests depth.
+    pub fn depth(&self) -> Depth {
+        self.depth
+    }
+}
+
+impl Frame {
+    /// The target's size.
+    pub fn size(&self) -> Size {
+        self.size
+    }
+
+    /// How many pixels the target has: the fragments one full-screen draw shades.
+    pub fn pixels(&self) -> u64 {
+        u64::from(self.size.width) * u64::from(self.size.height)
     }
 }

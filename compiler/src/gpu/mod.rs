@@ -27,6 +27,7 @@
 //! where a comparison can go either way). The tolerance model is
 //! documented in `docs/tolerances.md`; how to run it in `docs/runtime.md`.
 
+pub mod preview;
 mod report;
 mod samples;
 
