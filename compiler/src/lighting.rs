@@ -325,7 +325,7 @@ impl Lighting<'_> {
             if self.scene.model != Model::Lambert && !specular_color.is_known_zero(3) {
                 let b = &mut self.b;
                 let lobe = match self.scene.model {
-                    Model::BlinnPhong => {
+                    Model::BlinnPhong | Model::NormalizedBlinnPhong => {
                         let h = b.add(vp, to_eye);
                         let h = normalize(b, h, self.fast);
                         b.dot(n, h)
@@ -339,8 +339,15 @@ impl Lighting<'_> {
                 };
                 let lobe = b.max(lobe, zero);
                 let power = power(b, lobe, m.shininess, self.fast);
-                let lit = b.binary(Binary::Greater, n_dot_vp, zero);
-                let f_power = b.select(lit, power, zero);
+                let f_power = if self.scene.model == Model::NormalizedBlinnPhong {
+                    // (n ⊙ VP) π N(s) (n ⊙ ĥ)^s: the weight is 0 where f_i is.
+                    let weight = normalization(b, m.shininess);
+                    let weighted = b.mul(n_dot_vp, weight);
+                    b.mul(weighted, power)
+                } else {
+                    let lit = b.binary(Binary::Greater, n_dot_vp, zero);
+                    b.select(lit, power, zero)
+                };
                 specular = b.mul(f_power, specular_color.h);
             }
             let b = &mut self.b;
@@ -495,6 +502,36 @@ impl Lighting<'_> {
         let none = b.binary(Binary::Less, cutoff.h, zero);
         Some(b.select(none, one, spot))
     }
+}
+
+/// `π N(s)`, the normalised Blinn-Phong lobe's weight
+/// (`lightc::brdf::normalization`): folded for a known shininess, else
+/// its closed form `1 / (8 (a − b))` with `a = 2/(s+4) − 1/(s+2)` and
+/// `b = 2·2^{−(s+4)/2}/(s+4) − 2^{−(s+2)/2}/(s+2)`, which is 1 at `s = 0`
+/// and has no cancellation there (`b` dominates).
+fn normalization(b: &mut Builder, s: Term) -> Handle {
+    if let Some(v) = s.known {
+        return b.scalar(std::f64::consts::PI * crate::brdf::normalization(v[0]));
+    }
+    let k = |b: &mut Builder, x: f64| b.scalar(x);
+    let (two, one, four, half) = (k(b, 2.0), k(b, 1.0), k(b, 4.0), k(b, -0.5));
+    let s_plus_4 = b.add(s.h, four);
+    let s_plus_2 = b.add(s.h, two);
+    let a1 = b.div(two, s_plus_4);
+    let a2 = b.div(one, s_plus_2);
+    let a = b.sub(a1, a2);
+    let e4 = b.mul(s_plus_4, half);
+    let e4 = b.unary(Unary::Exp2, e4);
+    let e2 = b.mul(s_plus_2, half);
+    let e2 = b.unary(Unary::Exp2, e2);
+    let b1 = b.mul(two, e4);
+    let b1 = b.div(b1, s_plus_4);
+    let b2 = b.div(e2, s_plus_2);
+    let bb = b.sub(b1, b2);
+    let difference = b.sub(a, bb);
+    let eight = k(b, 8.0);
+    let denominator = b.mul(eight, difference);
+    b.div(one, denominator)
 }
 
 /// `x^s` for `x ≥ 0`, by the tier's method.

@@ -139,6 +139,15 @@ pub fn shade(scene: &Scene, position: [f64; 3], normal: [f64; 3], face: Face) ->
                 glpow(dot(r, eye).max(0.0), material.shininess)
             }
             Model::Lambert => 0.0,
+            // π N(s) (n ⊙ ĥ)^s, weighted by n ⊙ VP like the diffuse term.
+            Model::NormalizedBlinnPhong => {
+                let h_hat = safe_normalize(add(vp, eye));
+                let lobe = glpow(dot(n, h_hat).max(0.0), material.shininess);
+                n_dot_vp
+                    * std::f64::consts::PI
+                    * crate::brdf::normalization(material.shininess)
+                    * lobe
+            }
         };
 
         // The bracket's three terms: ambient a_cm * a_cli, diffuse

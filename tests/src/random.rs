@@ -90,7 +90,12 @@ pub fn scene(rng: &mut Rng) -> Scene {
     Scene {
         dynamic: Vec::new(),
         shading: rng.pick(&[Shading::PerVertex, Shading::PerFragment]),
-        model: rng.pick(&[Model::BlinnPhong, Model::Phong, Model::Lambert]),
+        model: rng.pick(&[
+            Model::BlinnPhong,
+            Model::Phong,
+            Model::Lambert,
+            Model::NormalizedBlinnPhong,
+        ]),
         accuracy: lightc::Accuracy::Exact,
         local_viewer: rng.chance(0.5),
         two_side,
@@ -354,6 +359,8 @@ pub struct Coverage {
     pub phong: usize,
     /// Scenes with the Lambert model.
     pub lambert: usize,
+    /// Scenes with `model: NormalizedBlinnPhong`.
+    pub normalized_blinn_phong: usize,
     /// Scenes shaded per vertex.
     pub per_vertex: usize,
     /// Scenes shaded per fragment.
@@ -426,6 +433,7 @@ impl Coverage {
             Model::BlinnPhong => self.blinn_phong += 1,
             Model::Phong => self.phong += 1,
             Model::Lambert => self.lambert += 1,
+            Model::NormalizedBlinnPhong => self.normalized_blinn_phong += 1,
         }
         match scene.shading {
             Shading::PerVertex => self.per_vertex += 1,
@@ -503,6 +511,7 @@ impl Coverage {
             ("Blinn-Phong", self.blinn_phong),
             ("Phong", self.phong),
             ("Lambert", self.lambert),
+            ("NormalizedBlinnPhong", self.normalized_blinn_phong),
             ("per-vertex", self.per_vertex),
             ("per-fragment", self.per_fragment),
             ("separate specular", self.separate_specular),

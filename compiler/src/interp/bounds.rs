@@ -784,6 +784,7 @@ pub fn apply(expr: &Expr, ty: Type, args: &[&Bound]) -> Bound {
                 Unary::Abs => (0..n).for_each(|i| out[i] = abs(v[i])),
                 Unary::Sqrt => (0..n).for_each(|i| out[i] = sqrt(v[i])),
                 Unary::InverseSqrt => (0..n).for_each(|i| out[i] = inverse_sqrt(v[i])),
+                Unary::Exp2 => (0..n).for_each(|i| out[i] = exp2(v[i])),
                 Unary::Length => return Float([length(&v[..n]), zero, zero, zero], 1),
                 Unary::Normalize => out[..n].copy_from_slice(&normalize(&v[..n])),
             }

@@ -166,6 +166,7 @@ pub fn apply<R: Real>(expr: &Expr, ty: Type, args: &[&Value<R>]) -> Value<R> {
                 Unary::Abs => Float(v.map(R::abs), n as u8),
                 Unary::Sqrt => Float(v.map(R::sqrt), n as u8),
                 Unary::InverseSqrt => Float(v.map(|x| R::ONE / R::sqrt(x)), n as u8),
+                Unary::Exp2 => Float(v.map(R::exp2), n as u8),
                 Unary::Length => Float(
                     [R::sqrt(dot(&v[..n], &v[..n])), R::ZERO, R::ZERO, R::ZERO],
                     1,

@@ -31,6 +31,8 @@ pub trait Real:
     fn sqrt(self) -> Self;
     /// `self^e`.
     fn powf(self, e: Self) -> Self;
+    /// `2^self`.
+    fn exp2(self) -> Self;
     /// `|self|`.
     fn abs(self) -> Self;
     /// IEEE maxNum.
@@ -56,6 +58,9 @@ macro_rules! real {
             }
             fn powf(self, e: Self) -> Self {
                 <$t>::powf(self, e)
+            }
+            fn exp2(self) -> Self {
+                <$t>::exp2(self)
             }
             fn abs(self) -> Self {
                 <$t>::abs(self)

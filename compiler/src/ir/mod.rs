@@ -283,6 +283,8 @@ pub enum Unary {
     Sqrt,
     /// `inverseSqrt(x) = 1 / sqrt(x)`, component-wise.
     InverseSqrt,
+    /// `exp2(x) = 2^x`, component-wise.
+    Exp2,
     /// `x / length(x)` of a vector.
     Normalize,
     /// `length(x)` of a vector: a scalar.

@@ -60,6 +60,7 @@ fn op_name(expr: &Expr) -> String {
             Unary::Sqrt => "sqrt",
             Unary::Normalize => "normalize",
             Unary::InverseSqrt => "inverse_sqrt",
+            Unary::Exp2 => "exp2",
             Unary::Length => "length",
         }
         .into(),

@@ -436,6 +436,7 @@ impl<'a> FunctionLowerer<'a> {
                     Unary::Sqrt => MathFunction::Sqrt,
                     Unary::Normalize => MathFunction::Normalize,
                     Unary::InverseSqrt => MathFunction::InverseSqrt,
+                    Unary::Exp2 => MathFunction::Exp2,
                     Unary::Length => MathFunction::Length,
                 };
                 self.emitted(Expression::Math {

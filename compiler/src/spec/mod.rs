@@ -39,6 +39,11 @@ pub enum Model {
     Phong,
     /// Diffuse only: no specular term at all.
     Lambert,
+    /// An energy-conserving Blinn-Phong: the specular lobe is weighted by
+    /// `n ⊙ VP` like the diffuse term, and normalised by
+    /// `π N(s)` (`lightc::brdf::normalization`), so the BRDF is
+    /// reciprocal and reflects at most what arrives.
+    NormalizedBlinnPhong,
 }
 
 /// How the shader trades accuracy for speed (`docs/accuracy.md`).

@@ -116,7 +116,7 @@ impl Shape {
             Shape::Lights => format!("a list of at most {} lights `[(position: ...), ...]`", super::MAX_LIGHTS),
             Shape::Light => "a light `(position: ..., diffuse: ..., ...)`".into(),
             Shape::Shading => "`PerVertex` or `PerFragment`".into(),
-            Shape::Model => "`BlinnPhong`, `Phong` or `Lambert`".into(),
+            Shape::Model => "`BlinnPhong`, `Phong`, `Lambert` or `NormalizedBlinnPhong`".into(),
             Shape::Accuracy => "`Exact` or `Fast`".into(),
             Shape::Bool => "`true` or `false`".into(),
             Shape::Colour => "4 numbers `(r, g, b, a)`".into(),
