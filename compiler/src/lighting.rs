@@ -326,8 +326,13 @@ impl Lighting<'_> {
                 let b = &mut self.b;
                 let lobe = match self.scene.model {
                     Model::BlinnPhong | Model::NormalizedBlinnPhong => {
+                        // |h| ≤ 2 (two unit vectors), so h·h cannot overflow
+                        // and the scene proves the scaling unnecessary: the
+                        // cheap zero-safe form serves both tiers. Below
+                        // |h| ≈ 1e-19, where it differs, h's direction is
+                        // rounding noise of VP and E anyway.
                         let h = b.add(vp, to_eye);
-                        let h = normalize(b, h, self.fast);
+                        let (h, _) = fast_normalize_with_length(b, h);
                         b.dot(n, h)
                     }
                     Model::Phong => {

@@ -665,25 +665,42 @@ fn covered_pixels(corners: [(i64, i64); 3]) -> Vec<((u32, u32), [f64; 3], bool)>
 
 /// The rasterizer's error bound for one interpolated component.
 ///
-/// A plane-equation rasterizer (llvmpipe's, and many GPUs') evaluates
-/// `a₀ + x ∂a/∂x + y ∂a/∂y` from the window origin, so its rounding grows
-/// with the plane's magnitude across the target, not just the values:
-/// `INTERPOLATION_ULPS · 2⁻²⁴ · (max|vᵢ| + T (|∂a/∂x| + |∂a/∂y|))`, with T
-/// the target's larger side, plus `(1 + 2T) 2⁻¹²⁶` for flushed subnormal
-/// coefficients. The Vulkan spec leaves this unspecified; the
-/// constant is measured (see `docs/tolerances.md`).
+/// A plane-equation rasterizer (llvmpipe's, and many GPUs') sets up
+/// `∂a/∂x = (Δa₁ Δy₂ − Δa₂ Δy₁) / A` (and `∂a/∂y` alike) from the vertex
+/// differences, then evaluates `a₀ + x ∂a/∂x + y ∂a/∂y` from the window
+/// origin. Each step rounds, so the error is bounded, Higham-style, by the
+/// same sums taken without cancellation:
+///
+/// - the gradients' terms, `G = (|Δa₁ Δy₂| + |Δa₂ Δy₁| + |Δa₂ Δx₁| + |Δa₁ Δx₂|) / |A|`,
+///   carried across the target: `T · G`;
+/// - the differences `Δaᵢ` themselves, each off by up to one rounding of
+///   `max|vᵢ|`, carried by `(|Δx| + |Δy|) / |A|` across the target:
+///   `max|vᵢ| · T · S` with `S = (|Δx₁| + |Δx₂| + |Δy₁| + |Δy₂|) / |A|`;
+/// - the values: `max|vᵢ|`.
+///
+/// The bound is `INTERPOLATION_ULPS · 2⁻²⁴ · (max|vᵢ| (1 + T S) + T G)`,
+/// plus `(1 + 2T) 2⁻¹²⁶` for flushed subnormal plane coefficients, with T
+/// the target's larger side. The Vulkan spec leaves interpolation
+/// precision unspecified; the shape is this derivation, the constant
+/// covers the handful of roundings in it (`docs/tolerances.md`).
 pub fn interpolation_error(values: [f64; 3], corners: [(i64, i64); 3], size: Size) -> f64 {
     let [(x0, y0), (x1, y1), (x2, y2)] = corners.map(|(x, y)| (x as f64, y as f64));
-    let area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
+    let (dx1, dy1, dx2, dy2) = (x1 - x0, y1 - y0, x2 - x0, y2 - y0);
+    let area = (dx1 * dy2 - dy1 * dx2).abs();
     let [v0, v1, v2] = values;
-    let dx = ((v1 - v0) * (y2 - y0) - (v2 - v0) * (y1 - y0)) / area;
-    let dy = ((v2 - v0) * (x1 - x0) - (v1 - v0) * (x2 - x0)) / area;
+    let (da1, da2) = ((v1 - v0).abs(), (v2 - v0).abs());
+    let gradient_terms =
+        (da1 * dy2.abs() + da2 * dy1.abs() + da2 * dx1.abs() + da1 * dx2.abs()) / area;
+    let spread = (dx1.abs() + dx2.abs() + dy1.abs() + dy2.abs()) / area;
     let magnitude = v0.abs().max(v1.abs()).max(v2.abs());
     let t = f64::from(size.width.max(size.height));
     // The plane's coefficients may be subnormal and flushed, like any
     // value on a GPU: that is up to 2⁻¹²⁶ in each of a₀, ∂a/∂x and ∂a/∂y.
     let flush = bounds::MIN_NORMAL * (1.0 + 2.0 * t);
-    INTERPOLATION_ULPS * bounds::UNIT_ROUNDOFF * (magnitude + t * (dx.abs() + dy.abs())) + flush
+    INTERPOLATION_ULPS
+        * bounds::UNIT_ROUNDOFF
+        * (magnitude * (1.0 + t * spread) + t * gradient_terms)
+        + flush
 }
 
 /// One varying at a fragment: the interpreter's value (the exact

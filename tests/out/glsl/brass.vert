@@ -30,11 +30,8 @@ void main() {
     vec3 _e47 = vec3(-0.26726124, 0.5345225, 0.80178374);
     float _e49 = max(dot(_e14, _e47), 0.0);
     vec3 _e53 = (_e47 + (_e38 ? normalize((_e31 / vec3((_e38 ? _e37 : 1.0)))) : _e25));
-    vec3 _e54 = abs(_e53);
-    float _e59 = max(max(_e54.x, _e54.y), _e54.z);
-    bool _e60 = (_e59 > 0.0);
-    float _e67 = max(dot(_e14, (_e60 ? normalize((_e53 / vec3((_e60 ? _e59 : 1.0)))) : _e25)), 0.0);
-    VertexOutput _tmp_return = VertexOutput((_e6 * _e11), vec4(clamp((vec3(0.0658824, 0.0447058, 0.0054902) + ((_e49 * vec3(0.780392, 0.568627, 0.113725)) + (((_e49 > 0.0) ? ((_e67 > 0.0) ? pow(_e67, 27.8974) : 0.0) : 0.0) * vec3(0.992157, 0.941176, 0.807843)))), _e25, vec3(1.0)), 1.0));
+    float _e60 = max(dot(_e14, (_e53 * inversesqrt(max(dot(_e53, _e53), 1.1754944e-38)))), 0.0);
+    VertexOutput _tmp_return = VertexOutput((_e6 * _e11), vec4(clamp((vec3(0.0658824, 0.0447058, 0.0054902) + ((_e49 * vec3(0.780392, 0.568627, 0.113725)) + (((_e49 > 0.0) ? ((_e60 > 0.0) ? pow(_e60, 27.8974) : 0.0) : 0.0) * vec3(0.992157, 0.941176, 0.807843)))), _e25, vec3(1.0)), 1.0));
     gl_Position = _tmp_return.clip_position;
     _vs2fs_location0 = _tmp_return.varying0_;
     gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);

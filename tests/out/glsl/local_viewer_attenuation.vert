@@ -38,11 +38,8 @@ void main() {
     float _e62 = (_e53 * _e58);
     float _e71 = max(dot(_e14, _e61), 0.0);
     vec3 _e76 = (_e61 + (_e34 ? normalize((_e27 / vec3((_e34 ? _e33 : 1.0)))) : _e23));
-    vec3 _e77 = abs(_e76);
-    float _e82 = max(max(_e77.x, _e77.y), _e77.z);
-    bool _e83 = (_e82 > 0.0);
-    float _e90 = max(dot(_e14, (_e83 ? normalize((_e76 / vec3((_e83 ? _e82 : 1.0)))) : _e23)), 0.0);
-    VertexOutput _tmp_return = VertexOutput((_e6 * _e11), vec4(clamp((vec3(0.04) + ((1.0 / (0.5 + (_e62 * (0.2 + (0.05 * _e62))))) * ((vec3(0.02) + (_e71 * vec3(0.7, 0.5, 0.3))) + (((_e71 > 0.0) ? ((_e90 > 0.0) ? pow(_e90, 64.0) : 0.0) : 0.0) * vec3(0.9))))), _e23, vec3(1.0)), 1.0));
+    float _e83 = max(dot(_e14, (_e76 * inversesqrt(max(dot(_e76, _e76), 1.1754944e-38)))), 0.0);
+    VertexOutput _tmp_return = VertexOutput((_e6 * _e11), vec4(clamp((vec3(0.04) + ((1.0 / (0.5 + (_e62 * (0.2 + (0.05 * _e62))))) * ((vec3(0.02) + (_e71 * vec3(0.7, 0.5, 0.3))) + (((_e71 > 0.0) ? ((_e83 > 0.0) ? pow(_e83, 64.0) : 0.0) : 0.0) * vec3(0.9))))), _e23, vec3(1.0)), 1.0));
     gl_Position = _tmp_return.clip_position;
     _vs2fs_location0 = _tmp_return.varying0_;
     gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);

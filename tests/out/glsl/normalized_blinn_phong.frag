@@ -32,11 +32,8 @@ void main() {
     vec3 _e58 = (_e53 ? normalize((_e46 / vec3((_e53 ? _e52 : 1.0)))) : _e16);
     float _e60 = max(dot(_e17, _e58), 0.0);
     vec3 _e64 = (_e58 + (_e36 ? normalize((_e29 / vec3((_e36 ? _e35 : 1.0)))) : _e16));
-    vec3 _e65 = abs(_e64);
-    float _e70 = max(max(_e65.x, _e65.y), _e65.z);
-    bool _e71 = (_e70 > 0.0);
-    float _e78 = max(dot(_e17, (_e71 ? normalize((_e64 / vec3((_e71 ? _e70 : 1.0)))) : _e16)), 0.0);
-    _fs2p_location0 = vec4(clamp((vec3(0.01, 0.01, 0.016) + ((_e60 * vec3(0.5, 0.3, 0.2)) + (((_e60 * 6.7708335) * ((_e78 > 0.0) ? pow(_e78, 48.0) : 0.0)) * vec3(0.5)))), _e16, vec3(1.0)), 1.0);
+    float _e71 = max(dot(_e17, (_e64 * inversesqrt(max(dot(_e64, _e64), 1.1754944e-38)))), 0.0);
+    _fs2p_location0 = vec4(clamp((vec3(0.01, 0.01, 0.016) + ((_e60 * vec3(0.5, 0.3, 0.2)) + (((_e60 * 6.7708335) * ((_e71 > 0.0) ? pow(_e71, 48.0) : 0.0)) * vec3(0.5)))), _e16, vec3(1.0)), 1.0);
     return;
 }
 

@@ -27,11 +27,8 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
     let _e47 = vec3<f32>(-0.26726124f, 0.5345225f, 0.80178374f);
     let _e49 = max(dot(_e14, _e47), 0f);
     let _e53 = (_e47 + select(_e25, normalize((_e31 / vec3(select(1f, _e37, _e38)))), _e38));
-    let _e54 = abs(_e53);
-    let _e59 = max(max(_e54.x, _e54.y), _e54.z);
-    let _e60 = (_e59 > 0f);
-    let _e67 = max(dot(_e14, select(_e25, normalize((_e53 / vec3(select(1f, _e59, _e60)))), _e60)), 0f);
-    return VertexOutput((_e6 * _e11), vec4<f32>(clamp((vec3<f32>(0.0658824f, 0.0447058f, 0.0054902f) + ((_e49 * vec3<f32>(0.780392f, 0.568627f, 0.113725f)) + (select(0f, select(0f, pow(_e67, 27.8974f), (_e67 > 0f)), (_e49 > 0f)) * vec3<f32>(0.992157f, 0.941176f, 0.807843f)))), _e25, vec3(1f)), 1f));
+    let _e60 = max(dot(_e14, (_e53 * inverseSqrt(max(dot(_e53, _e53), 0.000000000000000000000000000000000000011754944f)))), 0f);
+    return VertexOutput((_e6 * _e11), vec4<f32>(clamp((vec3<f32>(0.0658824f, 0.0447058f, 0.0054902f) + ((_e49 * vec3<f32>(0.780392f, 0.568627f, 0.113725f)) + (select(0f, select(0f, pow(_e60, 27.8974f), (_e60 > 0f)), (_e49 > 0f)) * vec3<f32>(0.992157f, 0.941176f, 0.807843f)))), _e25, vec3(1f)), 1f));
 }
 
 @fragment 

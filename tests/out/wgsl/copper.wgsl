@@ -40,9 +40,6 @@ fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>)
     let _e60 = select(_e16, normalize((_e48 / vec3(select(1f, _e54, _e55)))), _e55);
     let _e62 = max(dot(_e17, _e60), 0f);
     let _e66 = (_e60 + select(_e16, normalize((_e31 / vec3(select(1f, _e37, _e38)))), _e38));
-    let _e67 = abs(_e66);
-    let _e72 = max(max(_e67.x, _e67.y), _e67.z);
-    let _e73 = (_e72 > 0f);
-    let _e80 = max(dot(_e17, select(_e16, normalize((_e66 / vec3(select(1f, _e72, _e73)))), _e73)), 0f);
-    return vec4<f32>(clamp((vec3<f32>(0.03825f, 0.0147f, 0.0045f) + ((_e62 * vec3<f32>(0.7038f, 0.27048f, 0.0828f)) + (select(0f, select(0f, pow(_e80, 12.8f), (_e80 > 0f)), (_e62 > 0f)) * vec3<f32>(0.256777f, 0.137622f, 0.086014f)))), _e16, vec3(1f)), 1f);
+    let _e73 = max(dot(_e17, (_e66 * inverseSqrt(max(dot(_e66, _e66), 0.000000000000000000000000000000000000011754944f)))), 0f);
+    return vec4<f32>(clamp((vec3<f32>(0.03825f, 0.0147f, 0.0045f) + ((_e62 * vec3<f32>(0.7038f, 0.27048f, 0.0828f)) + (select(0f, select(0f, pow(_e73, 12.8f), (_e73 > 0f)), (_e62 > 0f)) * vec3<f32>(0.256777f, 0.137622f, 0.086014f)))), _e16, vec3(1f)), 1f);
 }

@@ -35,11 +35,8 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
     let _e62 = (_e53 * _e58);
     let _e71 = max(dot(_e14, _e61), 0f);
     let _e76 = (_e61 + select(_e23, normalize((_e27 / vec3(select(1f, _e33, _e34)))), _e34));
-    let _e77 = abs(_e76);
-    let _e82 = max(max(_e77.x, _e77.y), _e77.z);
-    let _e83 = (_e82 > 0f);
-    let _e90 = max(dot(_e14, select(_e23, normalize((_e76 / vec3(select(1f, _e82, _e83)))), _e83)), 0f);
-    return VertexOutput((_e6 * _e11), vec4<f32>(clamp((vec3(0.04f) + ((1f / (0.5f + (_e62 * (0.2f + (0.05f * _e62))))) * ((vec3(0.02f) + (_e71 * vec3<f32>(0.7f, 0.5f, 0.3f))) + (select(0f, select(0f, pow(_e90, 64f), (_e90 > 0f)), (_e71 > 0f)) * vec3(0.9f))))), _e23, vec3(1f)), 1f));
+    let _e83 = max(dot(_e14, (_e76 * inverseSqrt(max(dot(_e76, _e76), 0.000000000000000000000000000000000000011754944f)))), 0f);
+    return VertexOutput((_e6 * _e11), vec4<f32>(clamp((vec3(0.04f) + ((1f / (0.5f + (_e62 * (0.2f + (0.05f * _e62))))) * ((vec3(0.02f) + (_e71 * vec3<f32>(0.7f, 0.5f, 0.3f))) + (select(0f, select(0f, pow(_e83, 64f), (_e83 > 0f)), (_e71 > 0f)) * vec3(0.9f))))), _e23, vec3(1f)), 1f));
 }
 
 @fragment 

@@ -40,9 +40,6 @@ fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>)
     let _e58 = select(_e16, normalize((_e46 / vec3(select(1f, _e52, _e53)))), _e53);
     let _e60 = max(dot(_e17, _e58), 0f);
     let _e64 = (_e58 + select(_e16, normalize((_e29 / vec3(select(1f, _e35, _e36)))), _e36));
-    let _e65 = abs(_e64);
-    let _e70 = max(max(_e65.x, _e65.y), _e65.z);
-    let _e71 = (_e70 > 0f);
-    let _e78 = max(dot(_e17, select(_e16, normalize((_e64 / vec3(select(1f, _e70, _e71)))), _e71)), 0f);
-    return vec4<f32>(clamp((vec3<f32>(0.01f, 0.01f, 0.016f) + ((_e60 * vec3<f32>(0.5f, 0.3f, 0.2f)) + (((_e60 * 6.7708335f) * select(0f, pow(_e78, 48f), (_e78 > 0f))) * vec3(0.5f)))), _e16, vec3(1f)), 1f);
+    let _e71 = max(dot(_e17, (_e64 * inverseSqrt(max(dot(_e64, _e64), 0.000000000000000000000000000000000000011754944f)))), 0f);
+    return vec4<f32>(clamp((vec3<f32>(0.01f, 0.01f, 0.016f) + ((_e60 * vec3<f32>(0.5f, 0.3f, 0.2f)) + (((_e60 * 6.7708335f) * select(0f, pow(_e71, 48f), (_e71 > 0f))) * vec3(0.5f)))), _e16, vec3(1f)), 1f);
 }

@@ -44,16 +44,10 @@ fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>)
     let _e59 = select(_e16, (_e55 / vec3(_e56)), _e52);
     let _e65 = max(dot(_e17, _e59), 0f);
     let _e67 = (_e59 + _e39);
-    let _e68 = abs(_e67);
-    let _e73 = max(max(_e68.x, _e68.y), _e68.z);
-    let _e74 = (_e73 > 0f);
-    let _e81 = max(dot(_e17, select(_e16, normalize((_e67 / vec3(select(1f, _e73, _e74)))), _e74)), 0f);
-    let _e94 = vec3<f32>(-0.6666667f, 0.33333334f, 0.6666667f);
-    let _e96 = max(dot(_e17, _e94), 0f);
-    let _e104 = (_e94 + _e39);
-    let _e105 = abs(_e104);
-    let _e110 = max(max(_e105.x, _e105.y), _e105.z);
-    let _e111 = (_e110 > 0f);
-    let _e118 = max(dot(_e17, select(_e16, normalize((_e104 / vec3(select(1f, _e110, _e111)))), _e111)), 0f);
-    return vec4<f32>(clamp(((vec3(0.04f) + ((1f / (1f + ((_e51 * _e56) * 0.05f))) * ((_e65 * vec3<f32>(0.2f, 0.5f, 0.3f)) + (select(0f, select(0f, pow(_e81, 96f), (_e81 > 0f)), (_e65 > 0f)) * _e23)))) + ((_e96 * vec3<f32>(0.04f, 0.1f, 0.09f)) + (select(0f, select(0f, pow(_e118, 96f), (_e118 > 0f)), (_e96 > 0f)) * vec3(0.3f)))), _e16, _e23), 1f);
+    let _e74 = max(dot(_e17, (_e67 * inverseSqrt(max(dot(_e67, _e67), 0.000000000000000000000000000000000000011754944f)))), 0f);
+    let _e87 = vec3<f32>(-0.6666667f, 0.33333334f, 0.6666667f);
+    let _e89 = max(dot(_e17, _e87), 0f);
+    let _e97 = (_e87 + _e39);
+    let _e103 = max(dot(_e17, (_e97 * inverseSqrt(max(dot(_e97, _e97), 0.000000000000000000000000000000000000011754944f)))), 0f);
+    return vec4<f32>(clamp(((vec3(0.04f) + ((1f / (1f + ((_e51 * _e56) * 0.05f))) * ((_e65 * vec3<f32>(0.2f, 0.5f, 0.3f)) + (select(0f, select(0f, pow(_e74, 96f), (_e74 > 0f)), (_e65 > 0f)) * _e23)))) + ((_e89 * vec3<f32>(0.04f, 0.1f, 0.09f)) + (select(0f, select(0f, pow(_e103, 96f), (_e103 > 0f)), (_e89 > 0f)) * vec3(0.3f)))), _e16, _e23), 1f);
 }

@@ -45,9 +45,6 @@ fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>)
     let _e69 = dot(_e56, vec3<f32>(-0f, 0.70710677f, 0.70710677f));
     let _e77 = max(dot(_e17, _e56), 0f);
     let _e86 = (_e56 + select(_e16, normalize((_e23 / vec3(select(1f, _e29, _e30)))), _e30));
-    let _e87 = abs(_e86);
-    let _e92 = max(max(_e87.x, _e87.y), _e87.z);
-    let _e93 = (_e92 > 0f);
-    let _e100 = max(dot(_e17, select(_e16, normalize((_e86 / vec3(select(1f, _e92, _e93)))), _e93)), 0f);
-    return vec4<f32>(clamp((_e22 + (((1f / (1f + (_e57 * (0.1f + (0.02f * _e57))))) * select(0f, select(0f, pow(_e69, 8f), (_e69 > 0f)), (_e69 >= 0.8660254f))) * ((_e22 + (_e77 * vec3<f32>(0.6f, 0.57f, 0.56f))) + (select(0f, select(0f, pow(_e100, 48f), (_e100 > 0f)), (_e77 > 0f)) * vec3(0.8f))))), _e16, vec3(1f)), 1f);
+    let _e93 = max(dot(_e17, (_e86 * inverseSqrt(max(dot(_e86, _e86), 0.000000000000000000000000000000000000011754944f)))), 0f);
+    return vec4<f32>(clamp((_e22 + (((1f / (1f + (_e57 * (0.1f + (0.02f * _e57))))) * select(0f, select(0f, pow(_e69, 8f), (_e69 > 0f)), (_e69 >= 0.8660254f))) * ((_e22 + (_e77 * vec3<f32>(0.6f, 0.57f, 0.56f))) + (select(0f, select(0f, pow(_e93, 48f), (_e93 > 0f)), (_e77 > 0f)) * vec3(0.8f))))), _e16, vec3(1f)), 1f);
 }
