@@ -38,7 +38,7 @@ pub mod spec;
 
 pub use emit::{EmitError, GlslVersion, SpirvOptions, Stage};
 pub use lower::LowerError;
-pub use spec::{Accuracy, Light, Material, Model, Scene, Shading, SpecError};
+pub use spec::{Accuracy, Light, LightShape, Material, Model, Scene, Shading, SpecError};
 
 /// Which face of a primitive is being lit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]

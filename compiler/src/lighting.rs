@@ -9,7 +9,8 @@
 //!   component first so that neither `|v|²` overflows (distances of 1e20 and
 //!   more) nor underflows.
 //! - the attenuation denominator, in Horner form `k0 + d (k1 + k2 d)` so
-//!   that `k2 d²` cannot become `0 · ∞`, and bounded below by 2⁻¹²⁶.
+//!   that `k2 d²` cannot become `0 · ∞`, and bounded below by 2⁻¹⁰⁰
+//!   (`MIN_ATTENUATION_DENOMINATOR` says why not 2⁻¹²⁶).
 //!
 //! Every spec value reaches the IR through `Lighting::param` as a
 //! `Term`: a node, and the value when it is known at compile time. A
@@ -28,10 +29,24 @@
 use crate::ir::{
     Binary, Builder, Builtin, Const, Expr, Handle, Input, ParamDecl, Program, Unary, Uniform,
 };
-use crate::spec::{Accuracy, LightField, MaterialField, Model, Param, Scene, Shading, Side};
+use crate::spec::{
+    Accuracy, Fog, FogMode, LightField, MaterialField, Model, Param, Scene, Shading, Side,
+};
 
-/// The smallest attenuation denominator: f32's least positive normal.
-pub const MIN_ATTENUATION_DENOMINATOR: f64 = f32::MIN_POSITIVE as f64;
+/// The smallest attenuation denominator, 2⁻¹⁰⁰, so the largest
+/// attenuation is 2¹⁰⁰ ≈ 1.3e30.
+///
+/// Not f32's least normal 2⁻¹²⁶: GL drivers may reassociate products of
+/// constants (Mesa's GLSL compiler turns `2¹²⁶ · (x · 13.6)` into
+/// `(2¹²⁶ · 13.6) · x`, which overflows to ∞, and `∞ · 0` is NaN), and
+/// 2¹⁰⁰ leaves room for constant factors up to 2²⁷ before that can
+/// happen. A term that 2¹²⁶ would saturate and 2¹⁰⁰ would not is below
+/// 2⁻¹⁰⁰, far below what a colour channel shows.
+pub const MIN_ATTENUATION_DENOMINATOR: f64 = 7.888609052210118e-31;
+
+/// The floor under a squared length before `inverseSqrt`: f32's least
+/// positive normal, 2⁻¹²⁶, so that a zero vector normalises to zero.
+const MIN_SQUARED_LENGTH: f64 = f32::MIN_POSITIVE as f64;
 
 /// How much the shader is specialised to its scene.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -129,6 +144,19 @@ impl Lighting<'_> {
         Term {
             h,
             known: t.known.map(|v| [v[0], v[1], v[2], 0.0]),
+        }
+    }
+
+    /// A light's colour times its sample's share (1 for a point light).
+    fn light_rgb(&mut self, param: Param, share: f64) -> Term {
+        let t = self.rgb(param);
+        if share == 1.0 {
+            return t;
+        }
+        let k = self.b.scalar(share);
+        Term {
+            h: self.b.mul(k, t.h),
+            known: t.known.map(|v| v.map(|c| c * share)),
         }
     }
 
@@ -246,7 +274,64 @@ impl Lighting<'_> {
                 }
             }
         };
+        let color = match self.scene.fog {
+            Some(fog) => {
+                // Per fragment, from the interpolated eye-space position.
+                let eye = self.b.push(Expr::Varying(eye));
+                self.fog(&fog, eye, color)
+            }
+            None => color,
+        };
         (clip, color)
+    }
+
+    /// GL's fog (2.1 §3.10) on a lit colour: `C′ = f·C + (1 − f)·C_f` on
+    /// rgb, computed as `C_f + f·(C − C_f)`, alpha unchanged, with `f`
+    /// clamped to [0, 1] from the eye-space distance `c = |eye|` (GL allows
+    /// `|z_e|` instead; this is the exact distance). `c` is capped at
+    /// f32's largest finite value, so that `c · k` is never `∞ · 0`.
+    fn fog(&mut self, fog: &Fog, eye: Handle, color: Handle) -> Handle {
+        // Density 0 makes exponential fog f = 1: no fog at all.
+        if fog.mode != FogMode::Linear && fog.density == 0.0 {
+            return color;
+        }
+        let b = &mut self.b;
+        let (_, c) = normalize_with_length(b, eye, self.fast);
+        let largest = b.scalar(f64::from(f32::MAX));
+        let c = b.binary(Binary::Min, c, largest);
+        let f = match fog.mode {
+            FogMode::Linear => {
+                // (end − c) / (end − start), by the reciprocal.
+                let end = b.scalar(fog.end);
+                let k = b.scalar(1.0 / (fog.end - fog.start));
+                let left = b.sub(end, c);
+                b.mul(left, k)
+            }
+            FogMode::Exp => {
+                // exp(−d c) = 2^(c · (−d log₂e)).
+                let k = b.scalar(-fog.density * std::f64::consts::LOG2_E);
+                let x = b.mul(c, k);
+                b.unary(Unary::Exp2, x)
+            }
+            FogMode::Exp2 => {
+                // exp(−(d c)²) = 2^((d c)² · (−log₂e)).
+                let d = b.scalar(fog.density);
+                let t = b.mul(c, d);
+                let t2 = b.mul(t, t);
+                let k = b.scalar(-std::f64::consts::LOG2_E);
+                let x = b.mul(t2, k);
+                b.unary(Unary::Exp2, x)
+            }
+        };
+        let f = b.clamp(f, 0.0, 1.0);
+        // GL clamps the fog colour to [0, 1] when it is given.
+        let fog_rgb = b.vec3(std::array::from_fn(|k| fog.color[k].clamp(0.0, 1.0)));
+        let rgb = b.swizzle(color, &[0, 1, 2]);
+        let alpha = b.swizzle(color, &[3]);
+        let towards = b.sub(rgb, fog_rgb);
+        let fogged = b.mul(towards, f);
+        let out = b.add(fog_rgb, fogged);
+        b.compose(&[out, alpha])
     }
 
     /// The back face's normal: `−n` with `two_side`, else `n` (only the
@@ -297,8 +382,19 @@ impl Lighting<'_> {
             (false, None) => infinite,
         };
 
-        for index in 0..self.scene.lights.len() {
-            let (vp, attenuation) = self.light_vector(index, eye);
+        // Area and linear lights are many points, each with an equal share
+        // of the light's colours (`spec::LightShape`).
+        let points: Vec<(usize, [f64; 3], f64)> = (0..self.scene.lights.len())
+            .flat_map(|index| {
+                let offsets = self.scene.lights[index].shape.offsets();
+                let share = 1.0 / offsets.len() as f64;
+                offsets
+                    .into_iter()
+                    .map(move |offset| (index, offset, share))
+            })
+            .collect();
+        for (index, offset, share) in points {
+            let (vp, attenuation) = self.light_vector(index, eye, offset);
             let spot = self.spot_factor(index, vp);
             let b = &mut self.b;
             let scale = match (attenuation, spot) {
@@ -307,19 +403,19 @@ impl Lighting<'_> {
             };
 
             // a_cm * a_cli + (n ⊙ VP) d_cm * d_cli
-            let light_ambient = self.rgb(Param::Light(index, LightField::Ambient));
+            let light_ambient = self.light_rgb(Param::Light(index, LightField::Ambient), share);
             let ambient = self.product(m.ambient, light_ambient);
             let b = &mut self.b;
             let n_dot_vp = b.dot(n, vp);
             let n_dot_vp = b.max(n_dot_vp, zero);
-            let light_diffuse = self.rgb(Param::Light(index, LightField::Diffuse));
+            let light_diffuse = self.light_rgb(Param::Light(index, LightField::Diffuse), share);
             let diffuse_color = self.product(m.diffuse, light_diffuse);
             let b = &mut self.b;
             let diffuse = b.mul(n_dot_vp, diffuse_color.h);
             let mut term = b.add(ambient.h, diffuse);
 
             // f_i (n ⊙ ĥ)^s s_cm * s_cli
-            let light_specular = self.rgb(Param::Light(index, LightField::Specular));
+            let light_specular = self.light_rgb(Param::Light(index, LightField::Specular), share);
             let specular_color = self.product(m.specular, light_specular);
             let mut specular = zero3;
             if self.scene.model != Model::Lambert && !specular_color.is_known_zero(3) {
@@ -402,7 +498,14 @@ impl Lighting<'_> {
 
     /// `VP_pli`, the unit vector from the vertex to the light, and the
     /// attenuation, `None` where it is exactly 1.
-    fn light_vector(&mut self, index: usize, eye: Handle) -> (Handle, Option<Handle>) {
+    /// `offset` moves a positional light's point (an area or linear light's
+    /// sample, in eye space); a directional light ignores it.
+    fn light_vector(
+        &mut self,
+        index: usize,
+        eye: Handle,
+        offset: [f64; 3],
+    ) -> (Handle, Option<Handle>) {
         let position = self.param(Param::Light(index, LightField::Position));
         let k0 = self.param(Param::Light(index, LightField::ConstantAttenuation));
         let k1 = self.param(Param::Light(index, LightField::LinearAttenuation));
@@ -427,7 +530,11 @@ impl Lighting<'_> {
             Some(d) => b.select(d, one, w),
             None => w,
         };
-        let at = b.div(xyz, divisor);
+        let mut at = b.div(xyz, divisor);
+        if offset != [0.0; 3] {
+            let offset = b.vec3(offset);
+            at = b.add(at, offset);
+        }
         let to_light = b.sub(at, eye);
 
         let constant_only = k1.is_known_zero(1) && k2.is_known_zero(1);
@@ -620,7 +727,7 @@ fn normalize_with_length(b: &mut Builder, v: Handle, fast: bool) -> (Handle, Han
 /// 1e-19; the `Fast` tier trades those extremes for two operations fewer.
 fn fast_normalize_with_length(b: &mut Builder, v: Handle) -> (Handle, Handle) {
     let squared = b.dot(v, v);
-    let floor = b.scalar(MIN_ATTENUATION_DENOMINATOR);
+    let floor = b.scalar(MIN_SQUARED_LENGTH);
     let squared_floored = b.max(squared, floor);
     let inverse = b.unary(Unary::InverseSqrt, squared_floored);
     let unit = b.mul(v, inverse);

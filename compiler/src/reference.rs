@@ -22,17 +22,18 @@
 //! applied.
 
 use crate::Face;
-use crate::spec::{Material, Model, Scene, Shading};
+use crate::spec::{Fog, FogMode, Light, LightShape, Material, Model, Scene, Shading};
 
 /// A three-component f64 vector, the only vector type the reference uses.
 type Vec3 = [f64; 3];
 
-/// `f32::MIN_POSITIVE` (2^-126), the floor on the `att_i` denominator.
+/// 2^-100, the floor on the `att_i` denominator (`lighting::MIN_ATTENUATION_DENOMINATOR`
+/// says why it is not f32's least normal).
 ///
 /// The floor makes a zero denominator (all three attenuation factors zero, or
 /// a vertex on top of a light with only distance terms) give a huge but
 /// finite `att_i` instead of infinity or NaN.
-const MIN_ATTENUATION_DENOMINATOR: f64 = f32::MIN_POSITIVE as f64;
+const MIN_ATTENUATION_DENOMINATOR: f64 = 7.888609052210118e-31;
 
 /// Computes the lit colour `c` of the equation at one vertex (or fragment).
 ///
@@ -84,7 +85,10 @@ pub fn shade(scene: &Scene, position: [f64; 3], normal: [f64; 3], face: Face) ->
     let mut primary = add(e_cm, mul(a_cm, rgb(scene.scene_ambient)));
     let mut secondary = [0.0; 3];
 
-    for light in &scene.lights {
+    // Area and linear lights are many points ("12 point light sources
+    // model an area light"), each with an equal share of the colours.
+    let points: Vec<Light> = scene.lights.iter().flat_map(points_of).collect();
+    for light in &points {
         let p = light.position;
 
         // The unit vector VP_pli from the vertex to the light, and att_i:
@@ -174,6 +178,17 @@ pub fn shade(scene: &Scene, position: [f64; 3], normal: [f64; 3], face: Face) ->
         clamp01(add(primary, secondary))
     };
 
+    // Fog (GL 2.1 §3.10): C' = f C + (1 - f) C_f on rgb, with f from the
+    // eye-space distance |V| and C_f clamped to [0, 1] as glFog does.
+    let colour = match &scene.fog {
+        Some(fog) => {
+            let f = fog_factor(fog, length(v));
+            let c_f = clamp01(rgb(fog.color));
+            add(scale(f, colour), scale(1.0 - f, c_f))
+        }
+        None => colour,
+    };
+
     // The alpha of c is the material's diffuse alpha, clamped to [0, 1].
     [
         colour[0],
@@ -181,6 +196,17 @@ pub fn shade(scene: &Scene, position: [f64; 3], normal: [f64; 3], face: Face) ->
         colour[2],
         material.diffuse[3].clamp(0.0, 1.0),
     ]
+}
+
+/// GL's fog factor at eye-space distance `c`, clamped to [0, 1]:
+/// `(end − c)/(end − start)`, `exp(−density · c)` or `exp(−(density · c)²)`.
+fn fog_factor(fog: &Fog, c: f64) -> f64 {
+    let f = match fog.mode {
+        FogMode::Linear => (fog.end - c) / (fog.end - fog.start),
+        FogMode::Exp => (-fog.density * c).exp(),
+        FogMode::Exp2 => (-(fog.density * c).powi(2)).exp(),
+    };
+    f.clamp(0.0, 1.0)
 }
 
 /// GL's power for `(n ⊙ ĥ)^s_rm` and `(PV ⊙ ŝ)^s_rl`: `x^0` is 1 for every
@@ -306,6 +332,59 @@ fn clamp01(v: Vec3) -> Vec3 {
         v[1].clamp(0.0, 1.0),
         v[2].clamp(0.0, 1.0),
     ]
+}
+
+/// The point lights an area or linear light stands for: one per cell of
+/// its grid, at the cell's centre, each with `1/N` of the light's ambient,
+/// diffuse and specular colour (alpha untouched) and the light's own
+/// spot and attenuation.
+fn points_of(light: &Light) -> Vec<Light> {
+    let centre = |light: &Light| {
+        let p = light.position;
+        [p[0] / p[3], p[1] / p[3], p[2] / p[3]]
+    };
+    let mut grid: Vec<[f64; 3]> = Vec::new();
+    match light.shape {
+        LightShape::Point => return vec![light.clone()],
+        LightShape::Area {
+            u,
+            v,
+            samples: (nu, nv),
+        } => {
+            let c = centre(light);
+            for j in 0..nv {
+                for i in 0..nu {
+                    // Cell centres, from −½ to ½ of each edge.
+                    let a = (f64::from(i) + 0.5) / f64::from(nu) - 0.5;
+                    let b = (f64::from(j) + 0.5) / f64::from(nv) - 0.5;
+                    grid.push([
+                        c[0] + a * u[0] + b * v[0],
+                        c[1] + a * u[1] + b * v[1],
+                        c[2] + a * u[2] + b * v[2],
+                    ]);
+                }
+            }
+        }
+        LightShape::Linear { axis, samples } => {
+            let c = centre(light);
+            for i in 0..samples {
+                let a = (f64::from(i) + 0.5) / f64::from(samples) - 0.5;
+                grid.push([c[0] + a * axis[0], c[1] + a * axis[1], c[2] + a * axis[2]]);
+            }
+        }
+    }
+    let share = 1.0 / grid.len() as f64;
+    let part = |c: [f64; 4]| [c[0] * share, c[1] * share, c[2] * share, c[3]];
+    grid.into_iter()
+        .map(|p| Light {
+            position: [p[0], p[1], p[2], 1.0],
+            ambient: part(light.ambient),
+            diffuse: part(light.diffuse),
+            specular: part(light.specular),
+            shape: LightShape::Point,
+            ..light.clone()
+        })
+        .collect()
 }
 
 #[cfg(test)]

@@ -132,6 +132,43 @@ fn every_spec_in_both_frequencies_on_every_target() {
     tally.finish("specs");
 }
 
+/// Scenes that once failed on a driver, kept so they cannot fail again
+/// unnoticed (`tests/in/gpu/`, each file says what went wrong).
+#[test]
+fn regression_scenes_on_every_target() {
+    let Some(devices) = devices() else { return };
+    print_adapters(&devices);
+    let options = ValidateOptions {
+        samples: 256,
+        model_views: 3,
+        triangles: 16,
+        both_shadings: true,
+    };
+    let mut tally = Tally::default();
+    let dir = lightc_tests::workspace_root().join("tests/in/gpu");
+    let mut paths: Vec<_> = std::fs::read_dir(&dir)
+        .expect("tests/in/gpu")
+        .map(|entry| entry.expect("directory entry").path())
+        .collect();
+    paths.sort();
+    assert!(!paths.is_empty());
+    for path in paths {
+        let scene = lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        let reports = gpu::validate_scene(
+            &scene,
+            &Options::default(),
+            &options,
+            &devices,
+            &Target::ALL,
+        )
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        for report in &reports {
+            tally.add(&path.file_name().unwrap().to_string_lossy(), report);
+        }
+    }
+    tally.finish("regression scenes");
+}
+
 #[test]
 fn two_hundred_random_scenes_on_every_target() {
     let Some(devices) = devices() else { return };

@@ -164,7 +164,7 @@ fn light_at_the_vertex() {
 
 #[test]
 fn zero_attenuation_denominator() {
-    // k0 = k1 = k2 = 0: the denominator is floored at 2^-126, so the light
+    // k0 = k1 = k2 = 0: the denominator is floored at 2^-100, so the light
     // saturates what it reaches and multiplies zero terms to exactly zero.
     let front = Material {
         diffuse: [0.5, 0.0, 0.5, 1.0],

@@ -184,6 +184,45 @@ const CASES: &[Case] = &[
         25,
         Some("lights[0].position"),
     ),
+    // Light shapes.
+    case(
+        "area_no_samples",
+        Kind::TooManySamples,
+        6,
+        74,
+        Some("lights[0].shape.samples"),
+    ),
+    case(
+        "linear_too_many_samples",
+        Kind::TooManySamples,
+        4,
+        88,
+        Some("lights[0].shape.samples"),
+    ),
+    case(
+        "directional_area",
+        Kind::DirectionalShape,
+        6,
+        20,
+        Some("lights[0].shape"),
+    ),
+    case(
+        "too_many_points",
+        Kind::TooManyLights,
+        5,
+        50,
+        Some("lights[1].shape"),
+    ),
+    case(
+        "unknown_shape",
+        Kind::UnknownVariant,
+        3,
+        49,
+        Some("lights[0].shape"),
+    ),
+    // Fog.
+    case("fog_range", Kind::FogRange, 3, 42, Some("fog.end")),
+    case("fog_mode", Kind::UnknownVariant, 2, 17, Some("fog.mode")),
     Case {
         name: "empty",
         kind: Kind::Empty,

@@ -132,11 +132,20 @@ fn runtime_parameters_take_any_valid_value() {
             // random scene's values for every dynamic field, and its model-view.
             let mut target = scene.clone();
             if round > 0 {
-                let other = random::scene(&mut rng);
-                for &p in &scene.dynamic {
-                    copy_param(&mut target, &other, p);
+                // The values must make a valid scene: an area or linear
+                // light, say, cannot take a directional position.
+                for _ in 0..100 {
+                    let other = random::scene(&mut rng);
+                    let mut candidate = scene.clone();
+                    for &p in &scene.dynamic {
+                        copy_param(&mut candidate, &other, p);
+                    }
+                    candidate.model_view = other.model_view;
+                    if lightc::spec::check(&candidate).is_ok() {
+                        target = candidate;
+                        break;
+                    }
                 }
-                target.model_view = other.model_view;
             }
             let mut uniforms: Uniforms<f64> = compiled.default_uniforms();
             uniforms.params = scene.dynamic.iter().map(|p| p.value(&target)).collect();

@@ -8,8 +8,8 @@
 //! model-view, 1 to 8 lights). [`Coverage`] records which features a set of
 //! scenes reached, so a test can assert that none was missed.
 
-use lightc::spec::{LightField, MaterialField, Param, Side};
-use lightc::{Light, Material, Model, Scene, Shading};
+use lightc::spec::{Fog, FogMode, LightField, MaterialField, Param, Side};
+use lightc::{Light, LightShape, Material, Model, Scene, Shading};
 
 /// A seed whose first 500 scenes are known (by this module's tests) to reach
 /// every feature that [`Coverage`] counts.
@@ -110,6 +110,27 @@ pub fn scene(rng: &mut Rng) -> Scene {
             None
         },
         lights: (0..light_count).map(|_| light(rng)).collect(),
+        fog: if rng.chance(0.25) {
+            Some(fog(rng))
+        } else {
+            None
+        },
+    }
+}
+
+/// Random fog of any mode; samples lie at eye distances up to about 8.
+pub fn fog(rng: &mut Rng) -> Fog {
+    let start = rng.range(-1.0, 4.0);
+    Fog {
+        mode: rng.pick(&[FogMode::Linear, FogMode::Exp, FogMode::Exp2]),
+        density: if rng.chance(0.1) {
+            0.0
+        } else {
+            rng.range(0.01, 1.5)
+        },
+        start,
+        end: start + rng.range(0.5, 8.0),
+        color: colour(rng),
     }
 }
 
@@ -187,6 +208,7 @@ pub fn light(rng: &mut Rng) -> Light {
         constant_attenuation: 1.0,
         linear_attenuation: 0.0,
         quadratic_attenuation: 0.0,
+        shape: LightShape::Point,
     };
     match rng.below(3) {
         0 => {
@@ -204,6 +226,20 @@ pub fn light(rng: &mut Rng) -> Light {
                 rng.range(0.25, 4.0)
             };
             light.position = [p[0] * w, p[1] * w, p[2] * w, w];
+            // Now and then an area or a line of a few points (a scene of 8
+            // such lights stays within MAX_POINT_LIGHTS).
+            light.shape = match rng.below(8) {
+                0 => LightShape::Area {
+                    u: rng.vec3(-1.5, 1.5),
+                    v: rng.vec3(-1.5, 1.5),
+                    samples: (1 + rng.below(2) as u32, 1 + rng.below(2) as u32),
+                },
+                1 => LightShape::Linear {
+                    axis: rng.vec3(-2.0, 2.0),
+                    samples: 1 + rng.below(3) as u32,
+                },
+                _ => LightShape::Point,
+            };
             if kind == 2 {
                 // A spot, with a direction that is not normalised.
                 let d = rng.unit_vec3();
@@ -343,6 +379,16 @@ pub struct Coverage {
     pub zero_attenuation: usize,
     /// Positional lights with `w` other than 0 and 1.
     pub homogeneous_w: usize,
+    /// Area lights (`shape: Area`).
+    pub area: usize,
+    /// Linear lights (`shape: Linear`).
+    pub linear: usize,
+    /// Scenes with linear fog.
+    pub fog_linear: usize,
+    /// Scenes with `exp` fog.
+    pub fog_exp: usize,
+    /// Scenes with `exp2` fog.
+    pub fog_exp2: usize,
     /// Scenes with `two_side` and a back material.
     pub two_side_with_back: usize,
     /// Scenes with `two_side` and no back material.
@@ -411,6 +457,11 @@ impl Coverage {
                 if light.position[3] != 1.0 {
                     self.homogeneous_w += 1;
                 }
+                match light.shape {
+                    LightShape::Point => {}
+                    LightShape::Area { .. } => self.area += 1,
+                    LightShape::Linear { .. } => self.linear += 1,
+                }
                 match light.spot_cutoff {
                     180.0 => self.positional += 1,
                     90.0 => self.spot_90 += 1,
@@ -418,6 +469,12 @@ impl Coverage {
                     _ => self.spot += 1,
                 }
             }
+        }
+        match scene.fog.map(|f| f.mode) {
+            Some(FogMode::Linear) => self.fog_linear += 1,
+            Some(FogMode::Exp) => self.fog_exp += 1,
+            Some(FogMode::Exp2) => self.fog_exp2 += 1,
+            None => {}
         }
         match (scene.two_side, scene.back.is_some()) {
             (true, true) => self.two_side_with_back += 1,
@@ -500,6 +557,11 @@ impl Coverage {
             ("attenuated light", self.attenuated),
             ("zero attenuation", self.zero_attenuation),
             ("homogeneous w", self.homogeneous_w),
+            ("area light", self.area),
+            ("linear light", self.linear),
+            ("linear fog", self.fog_linear),
+            ("exp fog", self.fog_exp),
+            ("exp2 fog", self.fog_exp2),
             ("two-sided with back material", self.two_side_with_back),
             (
                 "two-sided without back material",

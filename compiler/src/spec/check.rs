@@ -5,7 +5,7 @@ use std::ops::Range;
 use super::error::{SpecError, SpecErrorKind as Kind};
 use super::locate::Locations;
 use super::schema::Range as Allowed;
-use super::{MAX_LIGHTS, Scene};
+use super::{FogMode, LightShape, MAX_LIGHTS, MAX_POINT_LIGHTS, MAX_SAMPLES_PER_LIGHT, Scene};
 
 /// The text a scene was parsed from, so that errors can point into it.
 pub(crate) struct Source<'a> {
@@ -106,9 +106,79 @@ pub(crate) fn check_source(scene: &Scene, source: Option<&Source<'_>>) -> Result
         ] {
             checker.number(&format!("{name}.{field}"), value, Allowed::NonNegative)?;
         }
+        match light.shape {
+            LightShape::Point => {}
+            LightShape::Area { u, v, .. } => {
+                checker.vector(&format!("{name}.shape.u"), &u)?;
+                checker.vector(&format!("{name}.shape.v"), &v)?;
+            }
+            LightShape::Linear { axis, .. } => {
+                checker.vector(&format!("{name}.shape.axis"), &axis)?;
+            }
+        }
+    }
+
+    if let Some(fog) = &scene.fog {
+        checker.number("fog.density", fog.density, Allowed::NonNegative)?;
+        checker.number("fog.start", fog.start, Allowed::Any)?;
+        checker.number("fog.end", fog.end, Allowed::Any)?;
+        checker.vector("fog.color", &fog.color)?;
+        // Linear fog divides by end − start: the shader multiplies by its
+        // reciprocal, rounded to f32, which must be finite.
+        let reciprocal = 1.0 / (fog.end - fog.start);
+        if fog.mode == FogMode::Linear && !(reciprocal as f32).is_finite() {
+            return Err(checker.error(
+                Kind::FogRange,
+                "fog.end",
+                "fog.end",
+                format!(
+                    "fog.end is {} and fog.start is {}: linear fog divides by end − start",
+                    number(fog.end),
+                    number(fog.start)
+                ),
+                "an end that differs from start, by more than 3e-39",
+            ));
+        }
     }
 
     checker.model_view(&scene.model_view)?;
+
+    let mut points = 0;
+    for (index, light) in scene.lights.iter().enumerate() {
+        let count = light.shape.sample_count();
+        let field = format!("lights[{index}].shape");
+        if light.shape != LightShape::Point {
+            let samples = format!("{field}.samples");
+            if count == 0 || count > MAX_SAMPLES_PER_LIGHT {
+                return Err(checker.error(
+                    Kind::TooManySamples,
+                    &samples,
+                    &samples,
+                    format!("lights[{index}] has {count} samples"),
+                    format!("at least 1 sample along each edge, at most {MAX_SAMPLES_PER_LIGHT} in all (MAX_SAMPLES_PER_LIGHT)"),
+                ));
+            }
+            if light.is_directional() {
+                return Err(checker.error(
+                    Kind::DirectionalShape,
+                    &field,
+                    &field,
+                    format!("lights[{index}] is directional (w = 0), so it has no place to spread an area or a line around"),
+                    "a positional light (w not 0) for an Area or Linear shape",
+                ));
+            }
+        }
+        points += count;
+        if points > MAX_POINT_LIGHTS {
+            return Err(checker.error(
+                Kind::TooManyLights,
+                &field,
+                &field,
+                format!("the lights expand into more than {MAX_POINT_LIGHTS} point lights (lights[0..={index}] make {points})"),
+                format!("at most {MAX_POINT_LIGHTS} point lights in all once area and linear lights are expanded (MAX_POINT_LIGHTS)"),
+            ));
+        }
+    }
 
     for (index, light) in scene.lights.iter().enumerate() {
         if light.is_spot() && !normalisable(&light.spot_direction) {

@@ -45,6 +45,12 @@ pub enum SpecErrorKind {
     ZeroDirection,
     /// A `dynamic` entry that names no parameter of this scene.
     UnknownParam,
+    /// An area or linear light with no samples, or too many.
+    TooManySamples,
+    /// An area or linear light that is directional.
+    DirectionalShape,
+    /// Linear fog whose `end` equals its `start`.
+    FogRange,
 }
 
 /// The source line shown under a diagnostic, and where the caret goes on it.

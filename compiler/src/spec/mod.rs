@@ -16,7 +16,7 @@ pub use check::check;
 pub use error::{SpecError, SpecErrorKind};
 pub use param::{LightField, MaterialField, Param, Side};
 pub use parse::{load, parse};
-pub use raw::{RawLight, RawMaterial, RawScene};
+pub use raw::{RawFog, RawLight, RawMaterial, RawScene};
 
 /// How often the lighting equation is evaluated.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Deserialize)]
@@ -87,6 +87,81 @@ impl Default for Material {
     }
 }
 
+/// What a light is: GL's point, or an area or line modelled as many points
+/// ("an area light source modeled as many points").
+#[derive(Clone, Debug, PartialEq, Default, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum LightShape {
+    /// One point at `position` (or a direction, with `w = 0`): GL's light.
+    #[default]
+    Point,
+    /// A rectangle centred on `position`, with edges `u` and `v` (full
+    /// lengths, eye space), sampled at the centres of a `samples.0 ×
+    /// samples.1` grid.
+    Area {
+        /// The first edge.
+        u: [f64; 3],
+        /// The second edge.
+        v: [f64; 3],
+        /// Samples along `u` and along `v`.
+        samples: (u32, u32),
+    },
+    /// A segment centred on `position` along `axis` (its full length),
+    /// sampled at the centres of `samples` equal parts.
+    Linear {
+        /// The segment, end to end.
+        axis: [f64; 3],
+        /// Samples along it.
+        samples: u32,
+    },
+}
+
+impl LightShape {
+    /// How many point lights it expands into.
+    pub fn sample_count(&self) -> usize {
+        match *self {
+            LightShape::Point => 1,
+            LightShape::Area {
+                samples: (a, b), ..
+            } => a as usize * b as usize,
+            LightShape::Linear { samples, .. } => samples as usize,
+        }
+    }
+
+    /// The offset of each sample from `position`, in eye space: cell
+    /// centres, `((i + ½)/n − ½)` along each edge.
+    pub fn offsets(&self) -> Vec<[f64; 3]> {
+        let along = |i: u32, n: u32| (f64::from(i) + 0.5) / f64::from(n) - 0.5;
+        match *self {
+            LightShape::Point => vec![[0.0; 3]],
+            LightShape::Area {
+                u,
+                v,
+                samples: (nu, nv),
+            } => {
+                let mut out = Vec::new();
+                for j in 0..nv {
+                    for i in 0..nu {
+                        let (a, b) = (along(i, nu), along(j, nv));
+                        out.push([0, 1, 2].map(|k| a * u[k] + b * v[k]));
+                    }
+                }
+                out
+            }
+            LightShape::Linear { axis, samples } => (0..samples)
+                .map(|i| axis.map(|c| along(i, samples) * c))
+                .collect(),
+        }
+    }
+}
+
+/// The most point lights one area or linear light may expand into.
+pub const MAX_SAMPLES_PER_LIGHT: usize = 64;
+
+/// The most point lights a scene may have once its area and linear lights
+/// are expanded: each is a block of shader code, like a light.
+pub const MAX_POINT_LIGHTS: usize = 64;
+
 /// A light: GL's `glLightfv` state, in eye space.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Light {
@@ -110,6 +185,10 @@ pub struct Light {
     pub linear_attenuation: f64,
     /// `GL_QUADRATIC_ATTENUATION`, ≥ 0, initially 0.
     pub quadratic_attenuation: f64,
+    /// A point (GL), or an area or linear light of many points whose
+    /// ambient, diffuse and specular colours are shared out equally, so that
+    /// together they carry this light's own.
+    pub shape: LightShape,
 }
 
 impl Light {
@@ -131,6 +210,7 @@ impl Light {
             constant_attenuation: 1.0,
             linear_attenuation: 0.0,
             quadratic_attenuation: 0.0,
+            shape: LightShape::Point,
         }
     }
 
@@ -185,6 +265,51 @@ pub struct Scene {
     /// The runtime parameters, sorted and without repeats: these fields
     /// become uniforms, and the values above are their initial values.
     pub dynamic: Vec<Param>,
+    /// `GL_FOG`: `None` is GL's initial state, fog disabled.
+    pub fog: Option<Fog>,
+}
+
+/// How the fog factor `f` falls with the eye-space distance `c` (GL 2.1 §3.10).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Deserialize)]
+pub enum FogMode {
+    /// `GL_LINEAR`: `f = (end − c) / (end − start)`.
+    Linear,
+    /// `GL_EXP`, GL's initial mode: `f = exp(−density · c)`.
+    #[default]
+    Exp,
+    /// `GL_EXP2`: `f = exp(−(density · c)²)`.
+    Exp2,
+}
+
+/// GL's fog state (`glFog`): the colour a fragment fades into with distance.
+///
+/// The fog factor `f`, clamped to [0, 1], blends `C′ = f·C + (1 − f)·C_f`
+/// on the rgb of the lit colour; alpha is unchanged.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fog {
+    /// `GL_FOG_MODE`, initially `Exp`.
+    pub mode: FogMode,
+    /// `GL_FOG_DENSITY`, ≥ 0, initially 1 (`Exp`, `Exp2`).
+    pub density: f64,
+    /// `GL_FOG_START`, initially 0 (`Linear`).
+    pub start: f64,
+    /// `GL_FOG_END`, initially 1, not equal to `start` (`Linear`).
+    pub end: f64,
+    /// `GL_FOG_COLOR`, **C_f**, initially (0, 0, 0, 0); its alpha is unused.
+    pub color: [f64; 4],
+}
+
+impl Default for Fog {
+    /// GL's initial fog parameters.
+    fn default() -> Self {
+        Fog {
+            mode: FogMode::Exp,
+            density: 1.0,
+            start: 0.0,
+            end: 1.0,
+            color: [0.0; 4],
+        }
+    }
 }
 
 /// The most lights one scene may have.
@@ -218,6 +343,7 @@ impl Default for Scene {
             back: None,
             lights: vec![Light::gl_default(0)],
             dynamic: Vec::new(),
+            fog: None,
         }
     }
 }

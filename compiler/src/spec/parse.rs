@@ -8,9 +8,9 @@ use ron::error::{Error as RonError, SpannedError};
 use super::check::{self, Source};
 use super::error::{SpecError, SpecErrorKind as Kind};
 use super::locate::{self, Locations, TokenKind};
-use super::raw::{RawLight, RawMaterial, RawScene};
+use super::raw::{RawFog, RawLight, RawMaterial, RawScene};
 use super::schema::{self, Shape};
-use super::{Light, Material, Param, Scene};
+use super::{Fog, Light, Material, Param, Scene};
 
 /// Parses, resolves and checks a spec from its bytes.
 ///
@@ -89,6 +89,7 @@ fn resolve(raw: RawScene) -> Scene {
         front: raw.front.map_or_else(Material::default, material),
         back: raw.back.map(material),
         dynamic: Vec::new(),
+        fog: raw.fog.map(fog),
         lights: match raw.lights {
             Some(lights) => lights
                 .into_iter()
@@ -97,6 +98,18 @@ fn resolve(raw: RawScene) -> Scene {
                 .collect(),
             None => defaults.lights,
         },
+    }
+}
+
+/// Applies GL's initial fog parameters to the fields left out.
+fn fog(raw: RawFog) -> Fog {
+    let defaults = Fog::default();
+    Fog {
+        mode: raw.mode.unwrap_or(defaults.mode),
+        density: raw.density.unwrap_or(defaults.density),
+        start: raw.start.unwrap_or(defaults.start),
+        end: raw.end.unwrap_or(defaults.end),
+        color: raw.color.unwrap_or(defaults.color),
     }
 }
 
@@ -159,6 +172,7 @@ fn light(index: usize, raw: RawLight) -> Light {
         quadratic_attenuation: raw
             .quadratic_attenuation
             .unwrap_or(defaults.quadratic_attenuation),
+        shape: raw.shape.unwrap_or(defaults.shape),
     }
 }
 
@@ -546,6 +560,7 @@ mod tests {
             ("Scene(front: (zzz: 1))", "front"),
             ("Scene(back: (zzz: 1))", "back"),
             ("Scene(lights: [(zzz: 1)])", "lights[0]"),
+            ("Scene(fog: (zzz: 1))", "fog"),
         ] {
             let err = options.from_str::<RawScene>(text).err();
             let Some(RonError::NoSuchStructField { expected, .. }) = err.map(|err| err.code) else {

@@ -35,6 +35,24 @@ pub struct RawScene {
     pub lights: Option<Vec<RawLight>>,
     /// Field paths of the runtime parameters.
     pub dynamic: Option<Vec<String>>,
+    /// `GL_FOG`, with its mode and parameters.
+    pub fog: Option<RawFog>,
+}
+
+/// Fog as written.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(rename = "Fog", deny_unknown_fields)]
+pub struct RawFog {
+    /// `GL_FOG_MODE`.
+    pub mode: Option<super::FogMode>,
+    /// `GL_FOG_DENSITY`.
+    pub density: Option<f64>,
+    /// `GL_FOG_START`.
+    pub start: Option<f64>,
+    /// `GL_FOG_END`.
+    pub end: Option<f64>,
+    /// `GL_FOG_COLOR`.
+    pub color: Option<[f64; 4]>,
 }
 
 /// A material as written.
@@ -77,4 +95,6 @@ pub struct RawLight {
     pub linear_attenuation: Option<f64>,
     /// `GL_QUADRATIC_ATTENUATION`.
     pub quadratic_attenuation: Option<f64>,
+    /// `Point`, `Area(...)` or `Linear(...)`.
+    pub shape: Option<super::LightShape>,
 }

@@ -32,6 +32,14 @@ pub(crate) enum Shape {
     Matrix,
     /// One column of `model_view`.
     Column,
+    /// A light's `shape`.
+    Emitter,
+    /// An area light's sample counts `(nu, nv)`, or a linear light's `n`.
+    Samples,
+    /// `fog`: `None`, or fog parameters.
+    Fog,
+    /// `fog.mode`.
+    FogMode,
     /// `dynamic`: a list of parameter paths.
     Params,
     /// One element of `dynamic`.
@@ -101,6 +109,10 @@ impl Shape {
             Shape::Direction => "a direction",
             Shape::Matrix => "a matrix",
             Shape::Column => "a matrix column",
+            Shape::Emitter => "a light shape",
+            Shape::Fog => "fog parameters",
+            Shape::FogMode => "a fog mode",
+            Shape::Samples => "a sample count",
             Shape::Params => "a list of parameter paths",
             Shape::ParamPath => "a parameter path",
             Shape::Number { .. } => "a number",
@@ -124,6 +136,10 @@ impl Shape {
             Shape::Direction => "3 numbers `(x, y, z)`".into(),
             Shape::Matrix => "4 columns of 4 numbers `((x, x, x, 0), (y, y, y, 0), (z, z, z, 0), (t, t, t, 1))`".into(),
             Shape::Column => "4 numbers `(a, b, c, d)`".into(),
+            Shape::Emitter => "`Point`, `Area(u: (x, y, z), v: (x, y, z), samples: (nu, nv))` or `Linear(axis: (x, y, z), samples: n)`".into(),
+            Shape::Fog => "`None`, or fog `(mode: Linear, start: ..., end: ..., color: ...)` or `(mode: Exp, density: ..., color: ...)`".into(),
+            Shape::FogMode => "`Linear`, `Exp` or `Exp2`".into(),
+            Shape::Samples => format!("whole numbers of at least 1, at most {} samples in all", super::MAX_SAMPLES_PER_LIGHT),
             Shape::Params => "a list of field paths `[\"lights[0].position\", \"front.shininess\"]`".into(),
             Shape::ParamPath => format!("a string naming {}", super::param::ALLOWED_PATHS),
             Shape::Number { range: Range::Any } => "a number, such as `1.0`".into(),
@@ -191,6 +207,16 @@ fn child(shape: Shape, step: Step<'_>) -> Option<Shape> {
             "back" => Material { none: true },
             "lights" => Lights,
             "dynamic" => Params,
+            "fog" => Fog,
+            _ => return None,
+        },
+        (Fog, Step::Field(name)) => match name {
+            "mode" => FogMode,
+            "density" => Number {
+                range: Range::NonNegative,
+            },
+            "start" | "end" => any,
+            "color" => Colour,
             _ => return None,
         },
         (Material { .. }, Step::Field(name)) => match name {
@@ -215,6 +241,12 @@ fn child(shape: Shape, step: Step<'_>) -> Option<Shape> {
             "constant_attenuation" | "linear_attenuation" | "quadratic_attenuation" => Number {
                 range: Range::NonNegative,
             },
+            "shape" => Emitter,
+            _ => return None,
+        },
+        (Emitter, Step::Field(name)) => match name {
+            "u" | "v" | "axis" => Direction,
+            "samples" => Samples,
             _ => return None,
         },
         (Matrix, Step::Index(i)) if i < 4 => Column,

@@ -1,0 +1,36 @@
+#version 330 core
+struct Transforms {
+    mat4x4 model_view;
+    mat4x4 projection;
+    mat3x3 normal_matrix;
+};
+struct VertexOutput {
+    vec4 clip_position;
+    vec4 varying0_;
+    vec3 varying1_;
+};
+layout(std140) uniform Transforms_block_0Vertex { Transforms _group_0_binding_0_vs; };
+
+layout(location = 0) in vec3 _p2vs_location0;
+layout(location = 1) in vec3 _p2vs_location1;
+smooth out vec4 _vs2fs_location0;
+smooth out vec3 _vs2fs_location1;
+
+void main() {
+    vec3 position = _p2vs_location0;
+    vec3 normal = _p2vs_location1;
+    mat4x4 _e4 = _group_0_binding_0_vs.model_view;
+    mat4x4 _e6 = _group_0_binding_0_vs.projection;
+    mat3x3 _e8 = _group_0_binding_0_vs.normal_matrix;
+    vec4 _e11 = (_e4 * vec4(position, 1.0));
+    vec3 _e14 = (_e8 * normal);
+    float _e34 = max(dot(_e14, vec3(-0.57735026, 0.57735026, 0.57735026)), 0.0);
+    float _e41 = max(dot(_e14, vec3(-0.3250576, 0.3250576, 0.88807386)), 0.0);
+    VertexOutput _tmp_return = VertexOutput((_e6 * _e11), vec4(clamp((vec3(0.04) + ((_e34 * vec3(0.2, 0.6, 0.3)) + (((_e34 > 0.0) ? ((_e41 > 0.0) ? pow(_e41, 12.0) : 0.0) : 0.0) * vec3(0.5)))), vec3(0.0), vec3(1.0)), 1.0), _e11.xyz);
+    gl_Position = _tmp_return.clip_position;
+    _vs2fs_location0 = _tmp_return.varying0_;
+    _vs2fs_location1 = _tmp_return.varying1_;
+    gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);
+    return;
+}
+

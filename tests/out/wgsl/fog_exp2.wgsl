@@ -1,0 +1,35 @@
+struct Transforms {
+    model_view: mat4x4<f32>,
+    projection: mat4x4<f32>,
+    normal_matrix: mat3x3<f32>,
+}
+
+struct VertexOutput {
+    @builtin(position) clip_position: vec4<f32>,
+    @location(0) varying0_: vec4<f32>,
+    @location(1) varying1_: vec3<f32>,
+}
+
+@group(0) @binding(0) 
+var<uniform> transforms: Transforms;
+
+@vertex 
+fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> VertexOutput {
+    let _e4 = transforms.model_view;
+    let _e6 = transforms.projection;
+    let _e8 = transforms.normal_matrix;
+    let _e11 = (_e4 * vec4<f32>(position, 1f));
+    let _e14 = (_e8 * normal);
+    let _e34 = max(dot(_e14, vec3<f32>(-0.57735026f, 0.57735026f, 0.57735026f)), 0f);
+    let _e41 = max(dot(_e14, vec3<f32>(-0.3250576f, 0.3250576f, 0.88807386f)), 0f);
+    return VertexOutput((_e6 * _e11), vec4<f32>(clamp((vec3(0.04f) + ((_e34 * vec3<f32>(0.2f, 0.6f, 0.3f)) + (select(0f, select(0f, pow(_e41, 12f), (_e41 > 0f)), (_e34 > 0f)) * vec3(0.5f)))), vec3(0f), vec3(1f)), 1f), _e11.xyz);
+}
+
+@fragment 
+fn fs_main(@location(0) varying0_: vec4<f32>, @location(1) varying1_: vec3<f32>) -> @location(0) vec4<f32> {
+    let _e4 = abs(varying1_);
+    let _e9 = max(max(_e4.x, _e4.y), _e4.z);
+    let _e19 = (min((_e9 * length((varying1_ / vec3(select(1f, _e9, (_e9 > 0f)))))), 340282350000000000000000000000000000000f) * 0.3f);
+    let _e26 = vec3(0.9f);
+    return vec4<f32>((_e26 + ((varying0_.xyz - _e26) * clamp(exp2(((_e19 * _e19) * -1.442695f)), 0f, 1f))), varying0_.w);
+}
