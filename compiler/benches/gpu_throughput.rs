@@ -20,10 +20,10 @@
 
 use std::time::Duration;
 
-use lightc::gpu::{Backend, Gpu, Shaders, Size, Topology, Vertex};
-use lightc::interp::Uniforms;
+use lightc::gpu::throughput::{self, GRID};
+use lightc::gpu::{Backend, Gpu, Shaders};
 use lightc::{Options, Shading};
-use lightc_runtime::{CLEAR, Draw, Frame};
+use lightc_runtime::{CLEAR, Frame};
 
 /// The hand-written shader of the scene.
 const HAND: &str = include_str!("hand/brass_per_fragment.wgsl");
@@ -33,12 +33,6 @@ const SPEC: &str = "specs/brass.ron";
 /// hundred f32 ulps at 1, far below one 8-bit step (the generated shader's
 /// guarded normalisations round differently from a bare `normalize`).
 const TOLERANCE: f32 = 1e-4;
-/// Grid cells per side of the full-screen grid.
-const GRID: u32 = 64;
-/// How far the normals lean outwards at the screen's edge: the normal at
-/// `(x, y)` is `(k x, k y, √(1 − k²(x² + y²)))`.
-const LEAN: f32 = 0.7;
-
 struct Args {
     size: u32,
     draws: u32,
@@ -78,38 +72,6 @@ fn args() -> Args {
     args
 }
 
-/// A `GRID`² grid over the square [−1, 1]² at z = 0, two counter-clockwise
-/// triangles per cell, with hemisphere-like unit normals.
-fn grid() -> (Vec<Vertex>, Vec<u32>) {
-    let mut vertices = Vec::new();
-    for i in 0..=GRID {
-        for j in 0..=GRID {
-            let x = -1.0 + 2.0 * j as f32 / GRID as f32;
-            let y = -1.0 + 2.0 * i as f32 / GRID as f32;
-            let (nx, ny) = (LEAN * x, LEAN * y);
-            vertices.push(Vertex {
-                position: [x, y, 0.0],
-                normal: [nx, ny, (1.0 - nx * nx - ny * ny).sqrt()],
-            });
-        }
-    }
-    let at = |i: u32, j: u32| i * (GRID + 1) + j;
-    let mut indices = Vec::new();
-    for i in 0..GRID {
-        for j in 0..GRID {
-            let (a, b, c, d) = (at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i + 1, j));
-            indices.extend([a, b, c, a, c, d]);
-        }
-    }
-    (vertices, indices)
-}
-
-fn median(times: &[Duration]) -> Duration {
-    let mut sorted = times.to_vec();
-    sorted.sort();
-    sorted[sorted.len() / 2]
-}
-
 fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
@@ -134,41 +96,19 @@ fn main() {
         }
     };
 
-    // The grid fills the viewport: an orthographic projection of [−1, 1]²,
-    // the grid 3 units in front of the eye (the local viewer sees it at
-    // that distance).
-    let mut uniforms: Uniforms<f64> = compiled.default_uniforms();
-    uniforms.set_model_view(
-        glam::DMat4::from_translation(glam::DVec3::new(0.0, 0.0, -3.0)).to_cols_array_2d(),
-    );
-    uniforms.projection =
-        glam::dcamera::rh::proj::directx::orthographic(-1.0, 1.0, -1.0, 1.0, 0.5, 10.0)
-            .to_cols_array_2d();
-    let block = compiled.uniform_bytes(&uniforms);
+    // The grid fills the viewport (`lightc::gpu::throughput::grid_uniforms`).
+    let block = compiled.uniform_bytes(&throughput::grid_uniforms(&compiled));
     assert_eq!(
         block.len(),
         lightc_runtime::TRANSFORMS_SIZE as usize,
         "the hand shader has no runtime parameters; the spec must not either"
     );
-    let (vertices, indices) = grid();
-    let size = Size {
-        width: args.size,
-        height: args.size,
-    };
-    let draw = Draw {
-        uniforms: block,
-        range: 0..indices.len() as u32,
-    };
     let frame = |source: &str| -> Frame {
-        let pipeline = gpu
-            .pipeline(&Shaders::Wgsl(source.to_string()), Topology::Triangles)
-            .expect("the pipeline builds");
-        gpu.frame(
-            &pipeline,
-            size,
-            &vertices,
-            Some(&indices),
-            std::slice::from_ref(&draw),
+        throughput::grid_frame(
+            &gpu,
+            &Shaders::Wgsl(source.to_string()),
+            block.clone(),
+            args.size,
         )
         .expect("the frame sets up")
     };
@@ -177,9 +117,9 @@ fn main() {
     println!(
         "gpu_throughput: {SPEC} forced PerFragment, {w}x{h} full-screen grid ({GRID}x{GRID} cells, {t} triangles), \
          {d} draws per round, {r} rounds per shader, alternating",
-        w = size.width,
-        h = size.height,
-        t = indices.len() / 3,
+        w = args.size,
+        h = args.size,
+        t = 2 * GRID * GRID,
         d = args.draws,
         r = args.rounds,
     );
@@ -224,17 +164,14 @@ fn main() {
     assert!(hi - lo > 1.0, "the lighting must vary across the screen");
 
     // Warm up (pipeline caches, first-touch of the targets), then alternate.
-    for (_, f) in &frames {
-        gpu.draw(f, args.draws).expect("draws");
-    }
-    let mut times: [Vec<Duration>; 2] = [Vec::new(), Vec::new()];
-    for round in 0..args.rounds {
-        let order = if round % 2 == 0 { [0, 1] } else { [1, 0] };
-        for k in order {
-            times[k].push(gpu.draw(&frames[k].1, args.draws).expect("draws"));
-        }
-    }
-
+    let times = throughput::alternate(
+        &gpu,
+        &[&frames[0].1, &frames[1].1],
+        args.draws,
+        args.rounds,
+        || {},
+    )
+    .expect("draws");
     let fragments = frames[0].1.pixels() * u64::from(args.draws);
     println!(
         "{:<10} {:>14} {:>12} {:>12} {:>16}",
@@ -242,9 +179,9 @@ fn main() {
     );
     let mut medians = [Duration::ZERO; 2];
     for (k, (name, _)) in frames.iter().enumerate() {
-        let m = median(&times[k]);
+        let m = throughput::median(&times[k]);
         medians[k] = m;
-        let min = times[k].iter().min().copied().unwrap_or_default();
+        let min = throughput::fastest(&times[k]);
         let max = times[k].iter().max().copied().unwrap_or_default();
         println!(
             "{name:<10} {:>11.2} ms {:>9.2} ms {:>9.2} ms {:>14.1} M",
@@ -255,8 +192,8 @@ fn main() {
         );
     }
     let ratio = medians[0].as_secs_f64() / medians[1].as_secs_f64();
-    let fastest = |k: usize| times[k].iter().min().copied().unwrap_or_default();
-    let fastest_ratio = fastest(0).as_secs_f64() / fastest(1).as_secs_f64();
+    let fastest_ratio =
+        throughput::fastest(&times[0]).as_secs_f64() / throughput::fastest(&times[1]).as_secs_f64();
     println!(
         "ratio generated/hand (median time per round): {ratio:.3} ({})",
         if ratio > 1.0 {

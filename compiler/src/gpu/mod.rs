@@ -28,8 +28,10 @@
 //! documented in `docs/tolerances.md`; how to run it in `docs/runtime.md`.
 
 pub mod preview;
+pub mod progress;
 mod report;
 mod samples;
+pub mod throughput;
 
 pub use lightc_runtime::{Backend, Gpu, RuntimeError, Shaders, Size, Topology, Vertex};
 pub use report::{Failure, Report, format_table};

@@ -1,0 +1,195 @@
+//! Fragment throughput: a full-screen grid drawn many times over, timed in
+//! alternating rounds so that shaders compared in one run see the same
+//! machine. `benches/gpu_throughput.rs` (generated against hand-written
+//! WGSL) and `lightc trade` (each tier and frequency against `Exact` per
+//! fragment) share it.
+//!
+//! The grid covers the viewport exactly under an orthographic projection,
+//! with no depth test, so every draw shades every pixel once; its normals
+//! lean outwards like a hemisphere's, so the diffuse term and the
+//! highlight vary across the screen. A round is one [`Gpu::draw`] of
+//! `draws` full-screen draws in one submission, waited for; rounds
+//! alternate between the shaders after one warm-up round each.
+
+use std::time::Duration;
+
+use lightc_runtime::{Draw, Frame};
+
+use crate::Compiled;
+use crate::gpu::{Gpu, RuntimeError, Shaders, Size, Topology, Vertex};
+use crate::interp::Uniforms;
+
+/// Grid cells per side of the full-screen grid.
+pub const GRID: u32 = 64;
+/// How far the normals lean outwards at the screen's edge: the normal at
+/// `(x, y)` is `(k x, k y, √(1 − k²(x² + y²)))`.
+pub const LEAN: f32 = 0.7;
+
+/// How much to draw and time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ThroughputOptions {
+    /// The target's side, in pixels.
+    pub size: u32,
+    /// Full-screen draws per round.
+    pub draws: u32,
+    /// Timed rounds per shader.
+    pub rounds: usize,
+}
+
+impl Default for ThroughputOptions {
+    fn default() -> Self {
+        ThroughputOptions {
+            size: 1024,
+            draws: 8,
+            rounds: 15,
+        }
+    }
+}
+
+/// A `GRID`² grid over the square [−1, 1]² at z = 0, two counter-clockwise
+/// triangles per cell, with hemisphere-like unit normals.
+pub fn grid() -> (Vec<Vertex>, Vec<u32>) {
+    let mut vertices = Vec::new();
+    for i in 0..=GRID {
+        for j in 0..=GRID {
+            let x = -1.0 + 2.0 * j as f32 / GRID as f32;
+            let y = -1.0 + 2.0 * i as f32 / GRID as f32;
+            let (nx, ny) = (LEAN * x, LEAN * y);
+            vertices.push(Vertex {
+                position: [x, y, 0.0],
+                normal: [nx, ny, (1.0 - nx * nx - ny * ny).sqrt()],
+            });
+        }
+    }
+    let at = |i: u32, j: u32| i * (GRID + 1) + j;
+    let mut indices = Vec::new();
+    for i in 0..GRID {
+        for j in 0..GRID {
+            let (a, b, c, d) = (at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i + 1, j));
+            indices.extend([a, b, c, a, c, d]);
+        }
+    }
+    (vertices, indices)
+}
+
+/// The uniforms the grid is drawn with: the grid 3 units in front of the
+/// eye (a local viewer sees it at that distance), and an orthographic
+/// projection of [−1, 1]² that makes it fill the viewport.
+pub fn grid_uniforms(compiled: &Compiled) -> Uniforms<f64> {
+    let mut uniforms: Uniforms<f64> = compiled.default_uniforms();
+    uniforms.set_model_view(
+        glam::DMat4::from_translation(glam::DVec3::new(0.0, 0.0, -3.0)).to_cols_array_2d(),
+    );
+    uniforms.projection =
+        glam::dcamera::rh::proj::directx::orthographic(-1.0, 1.0, -1.0, 1.0, 0.5, 10.0)
+            .to_cols_array_2d();
+    uniforms
+}
+
+/// Sets up the grid for one shader: its pipeline (no depth test), buffers
+/// and `size`² target, with one full-screen draw of `uniforms`.
+pub fn grid_frame(
+    gpu: &Gpu,
+    shaders: &Shaders,
+    uniforms: Vec<u8>,
+    size: u32,
+) -> Result<Frame, RuntimeError> {
+    let (vertices, indices) = grid();
+    let pipeline = gpu.pipeline(shaders, Topology::Triangles)?;
+    let draw = Draw {
+        uniforms,
+        range: 0..indices.len() as u32,
+    };
+    gpu.frame(
+        &pipeline,
+        Size {
+            width: size,
+            height: size,
+        },
+        &vertices,
+        Some(&indices),
+        std::slice::from_ref(&draw),
+    )
+}
+
+/// The grid frame of a compiled scene, drawn with its WGSL.
+pub fn scene_frame(gpu: &Gpu, compiled: &Compiled, size: u32) -> Result<Frame, RuntimeError> {
+    let wgsl = compiled
+        .wgsl()
+        .map_err(|e| RuntimeError::Mismatch(e.to_string()))?;
+    grid_frame(
+        gpu,
+        &Shaders::Wgsl(wgsl),
+        compiled.uniform_bytes(&grid_uniforms(compiled)),
+        size,
+    )
+}
+
+/// Each frame's round times: one warm-up round each, then `rounds` timed
+/// rounds each, the order of the frames reversed every other round.
+/// `step` is called after each timed round (for a progress bar).
+pub fn alternate(
+    gpu: &Gpu,
+    frames: &[&Frame],
+    draws: u32,
+    rounds: usize,
+    mut step: impl FnMut(),
+) -> Result<Vec<Vec<Duration>>, RuntimeError> {
+    for f in frames {
+        gpu.draw(f, draws)?;
+    }
+    let n = frames.len();
+    let mut times = vec![Vec::with_capacity(rounds); n];
+    for round in 0..rounds {
+        for i in 0..n {
+            let k = if round % 2 == 0 { i } else { n - 1 - i };
+            times[k].push(gpu.draw(frames[k], draws)?);
+            step();
+        }
+    }
+    Ok(times)
+}
+
+/// The median of some round times (zero for none).
+pub fn median(times: &[Duration]) -> Duration {
+    let mut sorted = times.to_vec();
+    sorted.sort();
+    sorted.get(sorted.len() / 2).copied().unwrap_or_default()
+}
+
+/// The fastest of some round times (zero for none).
+pub fn fastest(times: &[Duration]) -> Duration {
+    times.iter().min().copied().unwrap_or_default()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_has_unit_normals_and_covers_the_square() {
+        let (vertices, indices) = grid();
+        assert_eq!(vertices.len(), ((GRID + 1) * (GRID + 1)) as usize);
+        assert_eq!(indices.len(), (6 * GRID * GRID) as usize);
+        for v in &vertices {
+            let n = glam::Vec3::from(v.normal);
+            assert!((n.length() - 1.0).abs() < 1e-6);
+        }
+        let area: f32 = indices
+            .chunks_exact(3)
+            .map(|t| {
+                let p = [t[0], t[1], t[2]].map(|i| glam::Vec3::from(vertices[i as usize].position));
+                (p[1] - p[0]).cross(p[2] - p[0]).z / 2.0
+            })
+            .sum();
+        assert!((area - 4.0).abs() < 1e-4, "counter-clockwise area {area}");
+    }
+
+    #[test]
+    fn median_and_fastest() {
+        let ms = Duration::from_millis;
+        assert_eq!(median(&[ms(3), ms(1), ms(2)]), ms(2));
+        assert_eq!(fastest(&[ms(3), ms(1), ms(2)]), ms(1));
+        assert_eq!(median(&[]), Duration::ZERO);
+    }
+}
