@@ -133,6 +133,78 @@ enum Command {
         #[arg(long)]
         spec_model_view: bool,
     },
+    /// Measure the speed/accuracy trade: for each accuracy tier and shading
+    /// frequency, the error against GL's equation at the pixels of a
+    /// tessellated sphere, the SPIR-V size, the throughput relative to
+    /// Exact per fragment and the compile time (docs/accuracy.md).
+    #[cfg(feature = "gpu")]
+    Trade {
+        /// The spec file (RON).
+        spec: PathBuf,
+        /// Also write the table as CSV here (one line per tier, frequency
+        /// and tessellation).
+        #[arg(long)]
+        csv: Option<PathBuf>,
+        /// The sphere's tessellations, in segments of longitude.
+        #[arg(long, value_delimiter = ',', default_value = "8,16,32,64,128")]
+        segments: Vec<u32>,
+        /// The sphere image's side, in pixels.
+        #[arg(long, default_value_t = 256)]
+        size: u32,
+        /// The throughput grid's side, in pixels.
+        #[arg(long, default_value_t = 1024)]
+        throughput_size: u32,
+        /// Full-screen draws per throughput round.
+        #[arg(long, default_value_t = 8)]
+        draws: u32,
+        /// Throughput rounds per row.
+        #[arg(long, default_value_t = 15)]
+        rounds: usize,
+        /// Measure no times (no throughput, no compile time): the output is
+        /// then the same from run to run.
+        #[arg(long)]
+        no_timing: bool,
+        /// Draw the progress bar even when stderr is not a terminal.
+        #[arg(long)]
+        progress: bool,
+    },
+    /// Orbit a light around the sphere and measure how much the specular
+    /// highlight wobbles, per vertex against per fragment; write a plot.
+    #[cfg(feature = "gpu")]
+    Wobble {
+        /// The spec file (RON).
+        spec: PathBuf,
+        /// Frames over one orbit.
+        #[arg(long, default_value_t = 120)]
+        frames: u32,
+        /// The sphere's tessellations, in segments of longitude.
+        #[arg(long, value_delimiter = ',', default_value = "16,128")]
+        segments: Vec<u32>,
+        /// The image's side, in pixels.
+        #[arg(long, default_value_t = 256)]
+        size: u32,
+        /// Write the plot here (PNG).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Also write the per-frame series as CSV here.
+        #[arg(long)]
+        csv: Option<PathBuf>,
+        /// Draw the progress bar even when stderr is not a terminal.
+        #[arg(long)]
+        progress: bool,
+    },
+    /// The extremes suite: each numerical extreme in every accuracy tier,
+    /// GL's value and the worst error on the GPU and in the interpreter,
+    /// as a Markdown table. Exit 1 when any value is not finite.
+    #[cfg(feature = "gpu")]
+    Extremes {
+        /// Write the table here (default: stdout).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Draw the progress bar even when stderr is not a terminal.
+        #[arg(long)]
+        progress: bool,
+    },
     /// Evaluate the lighting at samples, one `r,g,b,a` line per sample.
     Eval {
         /// The spec file (RON).
@@ -489,6 +561,54 @@ fn run(command: Command) -> Result<(), Failure> {
             target,
             spec_model_view,
         } => preview(&specs, &output, size, sheet, target, spec_model_view),
+        #[cfg(feature = "gpu")]
+        Command::Trade {
+            spec,
+            csv,
+            segments,
+            size,
+            throughput_size,
+            draws,
+            rounds,
+            no_timing,
+            progress,
+        } => trade(
+            &spec,
+            csv.as_deref(),
+            lightc::gpu::trade::TradeOptions {
+                segments,
+                size,
+                timing: (!no_timing).then_some(lightc::gpu::throughput::ThroughputOptions {
+                    size: throughput_size,
+                    draws,
+                    rounds,
+                }),
+                ..lightc::gpu::trade::TradeOptions::default()
+            },
+            progress,
+        ),
+        #[cfg(feature = "gpu")]
+        Command::Wobble {
+            spec,
+            frames,
+            segments,
+            size,
+            output,
+            csv,
+            progress,
+        } => wobble(
+            &spec,
+            lightc::gpu::wobble::WobbleOptions {
+                frames,
+                segments,
+                size,
+            },
+            output.as_deref(),
+            csv.as_deref(),
+            progress,
+        ),
+        #[cfg(feature = "gpu")]
+        Command::Extremes { output, progress } => extremes(output.as_deref(), progress),
         Command::Eval {
             spec,
             samples,
@@ -657,4 +777,109 @@ fn preview(
         )
         .as_bytes(),
     )
+}
+
+/// Opens the Vulkan device the measurements run on.
+#[cfg(feature = "gpu")]
+fn vulkan() -> Result<lightc::gpu::Gpu, Failure> {
+    lightc::gpu::Gpu::new(lightc::gpu::Backend::Vulkan)
+        .map_err(|e| Failure::input(format!("error: {e}")))
+}
+
+/// Maps a measurement error: bad options are bad usage, the rest bad input.
+#[cfg(feature = "gpu")]
+fn measure_failure(spec: &Path, e: lightc::gpu::trade::MeasureError) -> Failure {
+    use lightc::gpu::trade::MeasureError;
+    match e {
+        MeasureError::Options(message) => Failure::usage(message),
+        MeasureError::Compile(e) => e.into(),
+        other => Failure::input(format!("error: {}: {other}", spec.display())),
+    }
+}
+
+/// `lightc trade`: the table on stdout (Markdown), the CSV where asked.
+#[cfg(feature = "gpu")]
+fn trade(
+    spec: &Path,
+    csv: Option<&Path>,
+    options: lightc::gpu::trade::TradeOptions,
+    progress: bool,
+) -> Result<(), Failure> {
+    use lightc::gpu::progress::Progress;
+    use lightc::gpu::trade;
+    let scene = lightc::spec::load(spec).map_err(Failure::input)?;
+    trade::check_options(&options).map_err(|e| measure_failure(spec, e))?;
+    let gpu = vulkan()?;
+    let mut bar = Progress::auto(progress);
+    let result = trade::measure(
+        &spec.display().to_string(),
+        &scene,
+        &gpu,
+        &options,
+        &mut bar,
+    )
+    .map_err(|e| measure_failure(spec, e))?;
+    if let Some(path) = csv {
+        write_output(path, result.csv().as_bytes())?;
+    }
+    write_stdout(format!("{}\n{}", result.table(), result.notes()).as_bytes())
+}
+
+/// `lightc wobble`: the wobble figures on stdout, the plot and the series
+/// where asked.
+#[cfg(feature = "gpu")]
+fn wobble(
+    spec: &Path,
+    options: lightc::gpu::wobble::WobbleOptions,
+    output: Option<&Path>,
+    csv: Option<&Path>,
+    progress: bool,
+) -> Result<(), Failure> {
+    use lightc::gpu::progress::Progress;
+    use lightc::gpu::wobble;
+    let scene = lightc::spec::load(spec).map_err(Failure::input)?;
+    wobble::check_options(&scene, &options).map_err(|e| measure_failure(spec, e))?;
+    let gpu = vulkan()?;
+    let mut bar = Progress::auto(progress);
+    let result = wobble::measure(
+        &spec.display().to_string(),
+        &scene,
+        &gpu,
+        &options,
+        &mut bar,
+    )
+    .map_err(|e| measure_failure(spec, e))?;
+    if let Some(path) = output {
+        let png = result
+            .plot()
+            .encode_png()
+            .map_err(|e| Failure::input(format!("error: cannot encode {}: {e}", path.display())))?;
+        write_output(path, &png)?;
+    }
+    if let Some(path) = csv {
+        write_output(path, result.csv().as_bytes())?;
+    }
+    write_stdout(result.table().as_bytes())
+}
+
+/// `lightc extremes`: the extremes table; exit 1 when a value is not finite.
+#[cfg(feature = "gpu")]
+fn extremes(output: Option<&Path>, progress: bool) -> Result<(), Failure> {
+    use lightc::gpu::extremes;
+    use lightc::gpu::progress::Progress;
+    let devices = lightc::gpu::Devices::new();
+    let mut bar = Progress::auto(progress);
+    let result = extremes::measure(&devices, &mut bar)
+        .map_err(|e| Failure::input(format!("error: extremes: {e}")))?;
+    let table = result.table();
+    match output {
+        Some(path) => write_output(path, table.as_bytes())?,
+        None => write_stdout(table.as_bytes())?,
+    }
+    if !result.all_finite() {
+        return Err(Failure::input(
+            "error: extremes: some tier gave a value that is not finite",
+        ));
+    }
+    Ok(())
 }

@@ -27,11 +27,15 @@
 //! where a comparison can go either way). The tolerance model is
 //! documented in `docs/tolerances.md`; how to run it in `docs/runtime.md`.
 
+pub mod extremes;
+pub mod plot;
 pub mod preview;
 pub mod progress;
 mod report;
 mod samples;
 pub mod throughput;
+pub mod trade;
+pub mod wobble;
 
 pub use lightc_runtime::{Backend, Gpu, RuntimeError, Shaders, Size, Topology, Vertex};
 pub use report::{Failure, Report, format_table};

@@ -1,0 +1,667 @@
+//! The extremes suite (`lightc extremes`, `docs/accuracy.md`): each
+//! numerical extreme of the lighting equation, in every accuracy tier,
+//! with GL's value and the worst error on the GPU and in the interpreter.
+//!
+//! Each [`Case`] is a scene and one sample. For each tier in
+//! [`trade::TIERS`] and both shading frequencies, GL's value is
+//! [`crate::reference::shade`] (f64) at the sample as the GPU receives it
+//! (its coordinates rounded to f32); the interpreter's value is the tier's
+//! own program in f32 ([`crate::Precision::F32`]); the GPU's is the sample
+//! drawn as a point (exact inputs, [`crate::gpu::Plan`]) on every
+//! [`Target`] — WGSL and SPIR-V on Vulkan, GLSL on GL. A row's errors are
+//! the largest `|value − GL|` over the RGBA components, both frequencies
+//! and (for the GPU) every target. Each GPU value is also held to the
+//! tier's interpreter within the specs' precision (`docs/tolerances.md`),
+//! as `lightc validate` does.
+
+use std::fmt::Write as _;
+
+use crate::gpu::progress::Progress;
+use crate::gpu::trade::{self, ONE_STEP};
+use crate::gpu::{Devices, Plan, PlanOptions, Target, ValidateError};
+use crate::{Accuracy, Face, Light, Material, Options, Precision, Sample, Scene};
+
+/// One extreme: a scene and the sample it is lit at.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Case {
+    /// What is extreme, as the table says it.
+    pub name: String,
+    /// The scene (its shading and tier are replaced by each row's).
+    pub scene: Scene,
+    /// The object-space sample.
+    pub sample: Sample,
+}
+
+/// One case in one tier.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Row {
+    /// The case's name.
+    pub case: String,
+    /// The tier.
+    pub tier: Accuracy,
+    /// GL's value, per vertex and per fragment (they differ where the
+    /// normal is not unit and `normalize` is off: per fragment always
+    /// normalises).
+    pub expected: [[f64; 4]; 2],
+    /// The largest |GPU − GL| over components, frequencies and targets.
+    pub gpu_error: f64,
+    /// The largest |interpreter (f32) − GL| over components and frequencies.
+    pub interp_error: f64,
+    /// Whether every GPU value was finite.
+    pub gpu_finite: bool,
+    /// Whether every interpreter value was finite.
+    pub interp_finite: bool,
+    /// Whether every GPU value lay within its bound about the interpreter's.
+    pub within_bound: bool,
+}
+
+impl Row {
+    /// Whether everything this row computed was finite.
+    pub fn finite(&self) -> bool {
+        self.gpu_finite && self.interp_finite
+    }
+
+    /// The table's verdict: `ok`, or what is wrong, plainly.
+    pub fn verdict(&self) -> String {
+        if !self.finite() {
+            return "NOT FINITE".into();
+        }
+        let mut over = Vec::new();
+        if self.gpu_error > ONE_STEP {
+            over.push("GPU");
+        }
+        if self.interp_error > ONE_STEP {
+            over.push("interpreter");
+        }
+        let mut out = if over.is_empty() {
+            "ok".to_string()
+        } else {
+            format!("EXCEEDS 1/255 ({})", over.join(" and "))
+        };
+        if !self.within_bound {
+            out.push_str("; GPU OUTSIDE ITS BOUND");
+        }
+        out
+    }
+}
+
+/// The whole suite.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Extremes {
+    /// The adapters, one line per backend.
+    pub adapters: Vec<String>,
+    /// One row per case and tier, cases in [`cases`] order.
+    pub rows: Vec<Row>,
+}
+
+fn black() -> Material {
+    Material {
+        ambient: [0.0, 0.0, 0.0, 1.0],
+        diffuse: [0.0, 0.0, 0.0, 1.0],
+        specular: [0.0, 0.0, 0.0, 1.0],
+        emission: [0.0, 0.0, 0.0, 1.0],
+        shininess: 0.0,
+    }
+}
+
+fn grey(c: f64) -> [f64; 4] {
+    [c, c, c, 1.0]
+}
+
+fn white_light(position: [f64; 4]) -> Light {
+    Light {
+        position,
+        ..Light::gl_default(0)
+    }
+}
+
+/// The suite's cases, each where a naive or a cheap evaluation gives a
+/// different or non-finite colour.
+pub fn cases() -> Vec<Case> {
+    let mut out = Vec::new();
+    let mut case = |name: &str, scene: Scene, position: [f64; 3], normal: [f64; 3]| {
+        out.push(Case {
+            name: name.into(),
+            scene: Scene {
+                scene_ambient: [0.0, 0.0, 0.0, 1.0],
+                ..scene
+            },
+            sample: Sample { position, normal },
+        });
+    };
+    let lit = |front: Material, lights: Vec<Light>| Scene {
+        front,
+        lights,
+        ..Scene::default()
+    };
+    let s = std::f64::consts::FRAC_1_SQRT_2;
+    let x_light = || vec![white_light([1.0, 0.0, 0.0, 0.0])];
+    let z_light = || vec![white_light([0.0, 0.0, 1.0, 0.0])];
+
+    // Shininess 0 and 128.
+    let shiny = |shininess: f64| Material {
+        diffuse: grey(0.25),
+        specular: grey(0.5),
+        shininess,
+        ..black()
+    };
+    case(
+        "shininess 0, n.h = 0 (GL: 0^0 = 1)",
+        lit(shiny(0.0), x_light()),
+        [0.0; 3],
+        [s, 0.0, -s],
+    );
+    let tilt = |degrees: f64| {
+        let a = f64::to_radians(degrees);
+        [a.sin(), 0.0, a.cos()]
+    };
+    // The light along +z and the infinite viewer: h = +z, n.h = cos(angle).
+    case(
+        "shininess 128, n.h = cos 2 deg",
+        lit(shiny(128.0), z_light()),
+        [0.0; 3],
+        tilt(2.0),
+    );
+    case(
+        "shininess 128, n.h = cos 25 deg",
+        lit(shiny(128.0), z_light()),
+        [0.0; 3],
+        tilt(25.0),
+    );
+    // N.H = 0 with a positive exponent: the lobe is 0, the diffuse stays.
+    case(
+        "n.h = 0, shininess 10",
+        lit(shiny(10.0), x_light()),
+        [0.0; 3],
+        [s, 0.0, -s],
+    );
+    // N.L → 0⁺: the light grazes the surface; f_i = 1 keeps the specular.
+    for e in [1e-4, 1e-20, 1e-40] {
+        let name = format!(
+            "n.l = {e:e} (grazing{})",
+            if e < 1e-38 { ", subnormal" } else { "" }
+        );
+        // Shininess 1, where Schlick's power is exact: the row shows the
+        // grazing angle, not the approximation.
+        let scene = lit(
+            Material {
+                diffuse: grey(1.0),
+                ..shiny(1.0)
+            },
+            vec![white_light([1.0, 0.0, e, 0.0])],
+        );
+        case(&name, scene, [0.0; 3], [0.0, 0.0, 1.0]);
+    }
+    // The light exactly opposite the infinite viewer: h = 0.
+    for shininess in [10.0, 0.0] {
+        case(
+            &format!("light opposite the viewer (h = 0), shininess {shininess}"),
+            lit(shiny(shininess), vec![white_light([0.0, 0.0, -1.0, 0.0])]),
+            [0.0; 3],
+            [0.0, 0.0, -1.0],
+        );
+    }
+    // The light at the vertex: VP = 0, only the ambient term stays.
+    let full = Material {
+        ambient: grey(1.0),
+        diffuse: grey(1.0),
+        specular: grey(1.0),
+        shininess: 5.0,
+        ..black()
+    };
+    let at_vertex = Light {
+        ambient: grey(0.25),
+        constant_attenuation: 2.0,
+        linear_attenuation: 1.0,
+        ..white_light([0.5, -1.0, 2.0, 1.0])
+    };
+    case(
+        "light at the vertex (VP = 0)",
+        lit(full, vec![at_vertex]),
+        [0.5, -1.0, 2.0],
+        [0.0, 0.0, 1.0],
+    );
+    // Distances from 1e-30 to 1e30.
+    let diffuse = Material {
+        diffuse: grey(0.75),
+        ..black()
+    };
+    for d in [1e-30, 1e-10, 1e10, 1e30] {
+        case(
+            &format!("light at distance {d:e}"),
+            lit(diffuse.clone(), vec![white_light([0.0, 0.0, d, 1.0])]),
+            [0.0; 3],
+            [0.0, 0.0, 1.0],
+        );
+    }
+    let quadratic = Light {
+        quadratic_attenuation: 1.0,
+        ..white_light([0.0, 0.0, 1e30, 1.0])
+    };
+    case(
+        "light at distance 1e30, attenuation 1/d^2",
+        lit(diffuse.clone(), vec![quadratic]),
+        [0.0; 3],
+        [0.0, 0.0, 1.0],
+    );
+    case(
+        "vertex at distance 1e30 from a light",
+        lit(diffuse.clone(), vec![white_light([0.0, 0.0, 0.0, 1.0])]),
+        [0.0, 0.0, -1e30],
+        [0.0, 0.0, 1.0],
+    );
+    // Attenuation (0, 0, 1e-30): att = 1e30 at d = 1, the denominator's
+    // floor at d = 1e-20.
+    let magenta = Material {
+        diffuse: [0.5, 0.0, 0.5, 1.0],
+        ..black()
+    };
+    for d in [1.0, 1e-20] {
+        let light = Light {
+            constant_attenuation: 0.0,
+            quadratic_attenuation: 1e-30,
+            ..white_light([0.0, 0.0, d, 1.0])
+        };
+        case(
+            &format!("attenuation (0, 0, 1e-30), d = {d:e}"),
+            lit(magenta.clone(), vec![light]),
+            [0.0; 3],
+            [0.0, 0.0, 1.0],
+        );
+    }
+    // Spots: at the cutoff ± 1 ulp (of the f32 cutoff), cutoff 0 and 90,
+    // exponent 128.
+    let ambient = Material {
+        ambient: grey(1.0),
+        ..black()
+    };
+    let spot = |exponent: f64, cutoff: f64| Light {
+        ambient: grey(0.5),
+        spot_cutoff: cutoff,
+        spot_exponent: exponent,
+        ..white_light([0.0, 0.0, 1.0, 1.0])
+    };
+    let ulp30 = f64::from(f32::from_bits(30f32.to_bits() + 1)) - 30.0;
+    let edge = {
+        let a = 30f64.to_radians();
+        [3.0 * a.sin(), 0.0, 1.0 - 3.0 * a.cos()]
+    };
+    for (name, cutoff) in [
+        (
+            "spot cutoff 30 + 1 ulp, vertex on the 30 deg edge",
+            30.0 + ulp30,
+        ),
+        (
+            "spot cutoff 30 - 1 ulp, vertex on the 30 deg edge",
+            30.0 - ulp30,
+        ),
+    ] {
+        case(
+            name,
+            lit(ambient.clone(), vec![spot(0.0, cutoff)]),
+            edge,
+            [0.0, 0.0, 1.0],
+        );
+    }
+    case(
+        "spot cutoff 0, on the axis",
+        lit(ambient.clone(), vec![spot(7.0, 0.0)]),
+        [0.0, 0.0, -3.0],
+        [0.0, 0.0, 1.0],
+    );
+    case(
+        "spot cutoff 0, off the axis",
+        lit(ambient.clone(), vec![spot(7.0, 0.0)]),
+        [0.01, 0.0, -3.0],
+        [0.0, 0.0, 1.0],
+    );
+    case(
+        "spot cutoff 90, on the edge, exponent 0",
+        lit(ambient.clone(), vec![spot(0.0, 90.0)]),
+        [1.0, 0.0, 1.0],
+        [0.0, 0.0, 1.0],
+    );
+    case(
+        "spot cutoff 90, on the edge, exponent 2",
+        lit(ambient.clone(), vec![spot(2.0, 90.0)]),
+        [1.0, 0.0, 1.0],
+        [0.0, 0.0, 1.0],
+    );
+    case(
+        "spot exponent 128, 5 deg off the axis",
+        lit(ambient.clone(), vec![spot(128.0, 45.0)]),
+        {
+            let a = 5f64.to_radians();
+            [3.0 * a.sin(), 0.0, 1.0 - 3.0 * a.cos()]
+        },
+        [0.0, 0.0, 1.0],
+    );
+    // Subnormal inputs (below 2^-126: a GPU may flush them to 0).
+    let normalized = |scene: Scene| Scene {
+        normalize: true,
+        ..scene
+    };
+    case(
+        "subnormal normal (0, 0, 1e-39), normalize on",
+        normalized(lit(diffuse.clone(), z_light())),
+        [0.0; 3],
+        [0.0, 0.0, 1e-39],
+    );
+    case(
+        "subnormal position (1e-40, -1e-40, 1e-41)",
+        lit(diffuse.clone(), vec![white_light([0.0, 0.0, 1.0, 1.0])]),
+        [1e-40, -1e-40, 1e-41],
+        [0.0, 0.0, 1.0],
+    );
+    // Zero-length and non-unit normals, normalize on and off.
+    // Shininess 1: Schlick's power is exact there, so these rows show
+    // the normals' extreme, not the approximation (the rows above do).
+    // Dim, so that a normal longer than 1 does not clamp the colour.
+    let glossy = Material {
+        diffuse: grey(0.2),
+        specular: grey(0.1),
+        shininess: 1.0,
+        ..black()
+    };
+    let oblique = || vec![white_light([1.0, 2.0, 3.0, 0.0])];
+    for (normal, what) in [
+        ([0.0, 0.0, 0.0], "zero-length normal"),
+        ([0.0, 0.0, 3.0], "normal of length 3"),
+        ([0.0, 0.0, 0.25], "normal of length 0.25"),
+    ] {
+        for on in [true, false] {
+            let scene = Scene {
+                normalize: on,
+                ..lit(glossy.clone(), oblique())
+            };
+            case(
+                &format!("{what}, normalize {}", if on { "on" } else { "off" }),
+                scene,
+                [0.0; 3],
+                normal,
+            );
+        }
+    }
+    // Non-uniform scale in the model-view: normals go through the inverse
+    // transpose.
+    for on in [true, false] {
+        let scene = Scene {
+            normalize: on,
+            model_view: [
+                [1.0, 0.0, 0.0, 0.0],
+                [0.0, 4.0, 0.0, 0.0],
+                [0.0, 0.0, 0.25, 0.0],
+                [0.0, 0.0, -2.0, 1.0],
+            ],
+            ..lit(glossy.clone(), oblique())
+        };
+        case(
+            &format!(
+                "model-view scale (1, 4, 0.25), normalize {}",
+                if on { "on" } else { "off" }
+            ),
+            scene,
+            [0.3, 0.2, 0.1],
+            [0.6, 0.48, 0.64],
+        );
+    }
+    // Colours above 1 before the clamp.
+    let bright = Light {
+        diffuse: grey(4.0),
+        ..white_light([0.0, 0.0, 1.0, 0.0])
+    };
+    case(
+        "diffuse 4 x 0.5 = 2 before the clamp",
+        lit(magenta, vec![bright]),
+        [0.0; 3],
+        [0.0, 0.0, 1.0],
+    );
+    let separate = Scene {
+        separate_specular: true,
+        ..lit(
+            Material {
+                diffuse: grey(0.9),
+                specular: grey(0.9),
+                shininess: 1.0,
+                ..black()
+            },
+            z_light(),
+        )
+    };
+    case(
+        "separate specular, 0.9 + 0.9 before the clamp",
+        separate,
+        [0.0; 3],
+        [0.0, 0.0, 1.0],
+    );
+    out
+}
+
+/// The sample as the GPU receives it: every coordinate rounded to f32.
+fn as_f32(sample: &Sample) -> Sample {
+    let round = |v: [f64; 3]| v.map(|x| f64::from(x as f32));
+    Sample {
+        position: round(sample.position),
+        normal: round(sample.normal),
+    }
+}
+
+fn worst(got: [f64; 4], expected: [f64; 4]) -> (f64, bool) {
+    let finite = got.iter().all(|x| x.is_finite());
+    let error = got
+        .iter()
+        .zip(expected)
+        .map(|(g, e)| (g - e).abs())
+        .fold(0.0, f64::max);
+    (if finite { error } else { f64::INFINITY }, finite)
+}
+
+/// Runs every case in every tier, both frequencies, on every target.
+pub fn measure(devices: &Devices, progress: &mut Progress) -> Result<Extremes, ValidateError> {
+    let cases = cases();
+    progress.expect(cases.len() * trade::TIERS.len() * trade::SHADINGS.len());
+    let mut adapters = Vec::new();
+    for backend in [crate::gpu::Backend::Vulkan, crate::gpu::Backend::Gl] {
+        let gpu = devices
+            .get(backend)
+            .map_err(|e| ValidateError::Runtime(crate::gpu::RuntimeError::Mismatch(e)))?;
+        adapters.push(format!("{backend:?}: {}", gpu.adapter_name()));
+    }
+    let mut rows = Vec::new();
+    for case in &cases {
+        let sample = as_f32(&case.sample);
+        for &tier in trade::TIERS {
+            let mut row = Row {
+                case: case.name.clone(),
+                tier,
+                expected: [[0.0; 4]; 2],
+                gpu_error: 0.0,
+                interp_error: 0.0,
+                gpu_finite: true,
+                interp_finite: true,
+                within_bound: true,
+            };
+            for (k, shading) in trade::SHADINGS.into_iter().enumerate() {
+                progress.step(&format!("{} {}", trade::tier_name(tier), case.name));
+                let scene = trade::variant(&case.scene, tier, shading);
+                let expected =
+                    crate::reference::shade(&scene, sample.position, sample.normal, Face::Front);
+                row.expected[k] = expected;
+                let compiled = crate::compile(&scene, &Options::default())
+                    .map_err(|e| ValidateError::Setup(e.to_string()))?;
+                let (e, finite) = worst(
+                    compiled.eval(&sample, Face::Front, Precision::F32),
+                    expected,
+                );
+                row.interp_error = row.interp_error.max(e);
+                row.interp_finite &= finite;
+                let plan = Plan::new(
+                    &compiled,
+                    &[sample],
+                    &[compiled.default_uniforms()],
+                    PlanOptions {
+                        points: true,
+                        triangles: 0,
+                    },
+                );
+                for target in Target::ALL {
+                    let report = crate::gpu::validate(&compiled, &plan, devices, target)?;
+                    row.within_bound &= report.passed();
+                    for &(_, _, rgba) in &report.point_values {
+                        let (e, finite) = worst(rgba.map(f64::from), expected);
+                        row.gpu_error = row.gpu_error.max(e);
+                        row.gpu_finite &= finite;
+                    }
+                    if report.point_values.is_empty() {
+                        row.within_bound = false;
+                    }
+                }
+            }
+            rows.push(row);
+        }
+    }
+    progress.finish();
+    Ok(Extremes { adapters, rows })
+}
+
+/// A colour's RGB (and alpha when not 1) in at most 4 significant digits.
+fn colour_text(c: [f64; 4]) -> String {
+    let f = |x: f64| {
+        let t = format!("{x:.4}");
+        let t = t.trim_end_matches('0').trim_end_matches('.');
+        if t.is_empty() {
+            "0".to_string()
+        } else {
+            t.to_string()
+        }
+    };
+    if c[3] == 1.0 {
+        format!("({}, {}, {})", f(c[0]), f(c[1]), f(c[2]))
+    } else {
+        format!("({}, {}, {}, {})", f(c[0]), f(c[1]), f(c[2]), f(c[3]))
+    }
+}
+
+fn error_text(e: f64) -> String {
+    if e == 0.0 {
+        "0".into()
+    } else if e.is_finite() {
+        format!("{e:.1e}")
+    } else {
+        "NOT FINITE".into()
+    }
+}
+
+impl Extremes {
+    /// Whether every tier was finite on every row, on the GPU and in the
+    /// interpreter.
+    pub fn all_finite(&self) -> bool {
+        self.rows.iter().all(Row::finite)
+    }
+
+    /// The rows whose verdict is not `ok`.
+    pub fn flagged(&self) -> impl Iterator<Item = &Row> {
+        self.rows.iter().filter(|r| r.verdict() != "ok")
+    }
+
+    /// The table as Markdown, with the adapters and a count of the flagged
+    /// rows under it.
+    pub fn table(&self) -> String {
+        let mut out = String::from(
+            "| case | GL value (f64 reference) | tier | worst error, GPU | worst error, interpreter | verdict |\n\
+             |---|---|---|---:|---:|---|\n",
+        );
+        for row in &self.rows {
+            let expected = if colour_text(row.expected[0]) == colour_text(row.expected[1]) {
+                colour_text(row.expected[0])
+            } else {
+                format!(
+                    "per vertex {}, per fragment {}",
+                    colour_text(row.expected[0]),
+                    colour_text(row.expected[1])
+                )
+            };
+            let _ = writeln!(
+                out,
+                "| {} | {expected} | {} | {} | {} | {} |",
+                row.case,
+                trade::tier_name(row.tier),
+                error_text(row.gpu_error),
+                error_text(row.interp_error),
+                row.verdict()
+            );
+        }
+        let _ = writeln!(
+            out,
+            "\n{} rows ({} cases x {} tiers), each over both shading frequencies and (GPU) the wgsl, spirv and glsl targets; \
+             {} not finite; {} over 1/255; {} outside the GPU check's bound. Adapters: {}.",
+            self.rows.len(),
+            self.rows.len() / trade::TIERS.len().max(1),
+            trade::TIERS.len(),
+            self.rows.iter().filter(|r| !r.finite()).count(),
+            self.rows
+                .iter()
+                .filter(|r| r.gpu_error > ONE_STEP || r.interp_error > ONE_STEP)
+                .count(),
+            self.rows.iter().filter(|r| !r.within_bound).count(),
+            self.adapters.join("; ")
+        );
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(gpu: f64, interp: f64) -> Row {
+        Row {
+            case: "c".into(),
+            tier: Accuracy::Exact,
+            expected: [[0.0; 4]; 2],
+            gpu_error: gpu,
+            interp_error: interp,
+            gpu_finite: gpu.is_finite(),
+            interp_finite: interp.is_finite(),
+            within_bound: true,
+        }
+    }
+
+    #[test]
+    fn the_verdict_says_plainly_what_exceeds_one_step() {
+        assert_eq!(row(1e-6, 0.0).verdict(), "ok");
+        assert_eq!(row(ONE_STEP, ONE_STEP).verdict(), "ok");
+        assert_eq!(row(0.01, 0.0).verdict(), "EXCEEDS 1/255 (GPU)");
+        assert_eq!(
+            row(0.01, 0.5).verdict(),
+            "EXCEEDS 1/255 (GPU and interpreter)"
+        );
+        assert_eq!(row(f64::INFINITY, 0.0).verdict(), "NOT FINITE");
+        let mut r = row(0.0, 0.0);
+        r.within_bound = false;
+        assert_eq!(r.verdict(), "ok; GPU OUTSIDE ITS BOUND");
+    }
+
+    #[test]
+    fn every_case_is_named_once_and_the_scenes_check() {
+        let cases = cases();
+        for (i, c) in cases.iter().enumerate() {
+            assert!(
+                cases[i + 1..].iter().all(|d| d.name != c.name),
+                "{}",
+                c.name
+            );
+            crate::spec::check(&c.scene).unwrap_or_else(|e| panic!("{}: {e}", c.name));
+        }
+        assert!(cases.len() >= 30);
+    }
+
+    #[test]
+    fn colours_print_short() {
+        assert_eq!(colour_text([0.75, 0.0, 1.0, 1.0]), "(0.75, 0, 1)");
+        assert_eq!(
+            colour_text([0.123456, 0.5, 0.5, 0.5]),
+            "(0.1235, 0.5, 0.5, 0.5)"
+        );
+    }
+}
