@@ -400,3 +400,33 @@ fn preview_exit_codes_and_a_sheet() {
     assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
     assert_eq!(&bytes[16..24], &[0, 0, 0, 64, 0, 0, 0, 45]);
 }
+
+#[cfg(feature = "gpu")]
+#[test]
+fn trade_and_wobble_refuse_bad_usage_before_opening_a_driver() {
+    // Out-of-range tessellations and sizes, and a scene without a
+    // highlight to track, are usage errors (exit 2); a bad spec is bad
+    // input (exit 1). None of these opens a driver.
+    for args in [
+        &["trade", "specs/per_fragment.ron", "--segments", "2"][..],
+        &["trade", "specs/per_fragment.ron", "--size", "8"],
+        &["trade", "specs/per_fragment.ron", "--rounds", "0"],
+        &["wobble", "specs/lambert.ron"],
+        &["wobble", "specs/per_fragment.ron", "--frames", "1"],
+    ] {
+        let out = lightc(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        assert!(stderr(&out).starts_with("error: "), "{}", stderr(&out));
+    }
+    let bad = scratch("bad-trade.ron");
+    std::fs::write(&bad, "Scene(\n    lights: [(spot_cutoff: 95.0)],\n)\n").unwrap();
+    for command in ["trade", "wobble"] {
+        let out = lightc(&[command, bad.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(1));
+        assert!(
+            stderr(&out).contains("bad-trade.ron:2:"),
+            "{}",
+            stderr(&out)
+        );
+    }
+}
