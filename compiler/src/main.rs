@@ -797,6 +797,29 @@ fn measure_failure(spec: &Path, e: lightc::gpu::trade::MeasureError) -> Failure 
     }
 }
 
+/// A sweep over one spec: loads it, checks the options against it (both
+/// before any driver is opened), opens Vulkan and measures, with the
+/// progress bar on a terminal (or when forced).
+#[cfg(feature = "gpu")]
+fn sweep<T>(
+    spec: &Path,
+    progress: bool,
+    check: impl FnOnce(&lightc::Scene) -> Result<(), lightc::gpu::trade::MeasureError>,
+    measure: impl FnOnce(
+        &str,
+        &lightc::Scene,
+        &lightc::gpu::Gpu,
+        &mut lightc::gpu::progress::Progress,
+    ) -> Result<T, lightc::gpu::trade::MeasureError>,
+) -> Result<T, Failure> {
+    let scene = lightc::spec::load(spec).map_err(Failure::input)?;
+    check(&scene).map_err(|e| measure_failure(spec, e))?;
+    let gpu = vulkan()?;
+    let mut bar = lightc::gpu::progress::Progress::auto(progress);
+    measure(&spec.display().to_string(), &scene, &gpu, &mut bar)
+        .map_err(|e| measure_failure(spec, e))
+}
+
 /// `lightc trade`: the table on stdout (Markdown), the CSV where asked.
 #[cfg(feature = "gpu")]
 fn trade(
@@ -805,20 +828,13 @@ fn trade(
     options: lightc::gpu::trade::TradeOptions,
     progress: bool,
 ) -> Result<(), Failure> {
-    use lightc::gpu::progress::Progress;
     use lightc::gpu::trade;
-    let scene = lightc::spec::load(spec).map_err(Failure::input)?;
-    trade::check_options(&options).map_err(|e| measure_failure(spec, e))?;
-    let gpu = vulkan()?;
-    let mut bar = Progress::auto(progress);
-    let result = trade::measure(
-        &spec.display().to_string(),
-        &scene,
-        &gpu,
-        &options,
-        &mut bar,
-    )
-    .map_err(|e| measure_failure(spec, e))?;
+    let result = sweep(
+        spec,
+        progress,
+        |_| trade::check_options(&options),
+        |name, scene, gpu, bar| trade::measure(name, scene, gpu, &options, bar),
+    )?;
     if let Some(path) = csv {
         write_output(path, result.csv().as_bytes())?;
     }
@@ -835,20 +851,13 @@ fn wobble(
     csv: Option<&Path>,
     progress: bool,
 ) -> Result<(), Failure> {
-    use lightc::gpu::progress::Progress;
     use lightc::gpu::wobble;
-    let scene = lightc::spec::load(spec).map_err(Failure::input)?;
-    wobble::check_options(&scene, &options).map_err(|e| measure_failure(spec, e))?;
-    let gpu = vulkan()?;
-    let mut bar = Progress::auto(progress);
-    let result = wobble::measure(
-        &spec.display().to_string(),
-        &scene,
-        &gpu,
-        &options,
-        &mut bar,
-    )
-    .map_err(|e| measure_failure(spec, e))?;
+    let result = sweep(
+        spec,
+        progress,
+        |scene| wobble::check_options(scene, &options),
+        |name, scene, gpu, bar| wobble::measure(name, scene, gpu, &options, bar),
+    )?;
     if let Some(path) = output {
         let png = result
             .plot()

@@ -17,7 +17,7 @@
 use std::fmt::Write as _;
 
 use crate::gpu::progress::Progress;
-use crate::gpu::trade::{self, ONE_STEP};
+use crate::gpu::trade::{self, ONE_STEP, error_text};
 use crate::gpu::{Devices, Plan, PlanOptions, Target, ValidateError};
 use crate::{Accuracy, Face, Light, Material, Options, Precision, Sample, Scene};
 
@@ -542,16 +542,6 @@ fn colour_text(c: [f64; 4]) -> String {
     }
 }
 
-fn error_text(e: f64) -> String {
-    if e == 0.0 {
-        "0".into()
-    } else if e.is_finite() {
-        format!("{e:.1e}")
-    } else {
-        "NOT FINITE".into()
-    }
-}
-
 impl Extremes {
     /// Whether every tier was finite on every row, on the GPU and in the
     /// interpreter.
@@ -586,8 +576,8 @@ impl Extremes {
                 "| {} | {expected} | {} | {} | {} | {} |",
                 row.case,
                 trade::tier_name(row.tier),
-                error_text(row.gpu_error),
-                error_text(row.interp_error),
+                error_text(row.gpu_error, 1),
+                error_text(row.interp_error, 1),
                 row.verdict()
             );
         }

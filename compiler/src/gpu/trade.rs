@@ -460,12 +460,13 @@ pub fn measure(
     })
 }
 
-/// An error in three significant figures, `0` for zero.
-fn error_text(e: f64) -> String {
+/// An error in scientific notation with `digits` decimals, `0` for zero
+/// and `NOT FINITE` for what is not.
+pub fn error_text(e: f64, digits: usize) -> String {
     if e == 0.0 {
         "0".into()
     } else if e.is_finite() {
-        format!("{e:.2e}")
+        format!("{e:.digits$e}")
     } else {
         "NOT FINITE".into()
     }
@@ -496,8 +497,8 @@ impl Trade {
                 let _ = write!(
                     out,
                     " {}{star} / {} |",
-                    error_text(e.max),
-                    error_text(e.mean)
+                    error_text(e.max, 2),
+                    error_text(e.mean, 2)
                 );
             }
             let speed = match (row.speedup, row.fastest_speedup) {
