@@ -191,35 +191,29 @@ fn every_tier_is_finite_at_every_extreme() {
     }
     assert!(result.all_finite());
     // Exact misses GL by more than a step only where f32 cannot see the
-    // input: a cutoff one f32 ulp inside the vertex's angle, and subnormal
-    // inputs that lavapipe flushes to 0. Nowhere else, and the interpreter
-    // (which does not flush) only at the cutoff.
-    let exact: Vec<(&str, bool, bool)> = result
-        .rows
-        .iter()
-        .filter(|r| r.tier == Accuracy::Exact)
-        .filter(|r| r.gpu_error > ONE_STEP || r.interp_error > ONE_STEP)
-        .map(|r| {
-            (
-                r.case.as_str(),
-                r.gpu_error > ONE_STEP,
-                r.interp_error > ONE_STEP,
-            )
-        })
-        .collect();
-    assert_eq!(
-        exact,
-        [
-            ("n.l = 1e-40 (grazing, subnormal)", true, false),
-            (
-                "spot cutoff 30 - 1 ulp, vertex on the 30 deg edge",
-                true,
-                true
-            ),
-            ("subnormal normal (0, 0, 1e-39), normalize on", true, false),
-        ],
-        "{table}"
-    );
+    // input. In the interpreter (which keeps subnormals): only at a cutoff
+    // one f32 ulp inside the vertex's angle. On the GPU, also at subnormal
+    // inputs where the driver flushes them to 0, as lavapipe does and the
+    // specs allow.
+    let over = |on_gpu: bool| -> Vec<&str> {
+        result
+            .rows
+            .iter()
+            .filter(|r| r.tier == Accuracy::Exact)
+            .filter(|r| (if on_gpu { r.gpu_error } else { r.interp_error }) > ONE_STEP)
+            .map(|r| r.case.as_str())
+            .collect()
+    };
+    let edge = "spot cutoff 30 - 1 ulp, vertex on the 30 deg edge";
+    assert_eq!(over(false), [edge], "{table}");
+    let flushed = [
+        "n.l = 1e-40 (grazing, subnormal)",
+        edge,
+        "subnormal normal (0, 0, 1e-39), normalize on",
+    ];
+    let on_gpu = over(true);
+    assert!(on_gpu.contains(&edge), "{table}");
+    assert!(on_gpu.iter().all(|c| flushed.contains(c)), "{table}");
 }
 
 #[test]
