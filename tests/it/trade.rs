@@ -185,6 +185,10 @@ fn every_tier_is_finite_at_every_extreme() {
         // the specs' precision, in every tier (the extremes are where a
         // driver would differ).
         assert!(row.within_bound, "outside its bound: {row:?}");
+        // Exact and Fast emit for every target, so they run on all three.
+        if matches!(row.tier, Accuracy::Exact | Accuracy::Fast) {
+            assert!(row.not_run.is_empty(), "{row:?}");
+        }
         // The table says plainly where a tier misses GL by more than a step.
         let over = row.gpu_error > ONE_STEP || row.interp_error > ONE_STEP;
         assert_eq!(row.verdict().starts_with("EXCEEDS 1/255"), over, "{row:?}");

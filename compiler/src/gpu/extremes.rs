@@ -53,6 +53,9 @@ pub struct Row {
     pub interp_finite: bool,
     /// Whether every GPU value lay within its bound about the interpreter's.
     pub within_bound: bool,
+    /// The targets the tier cannot be emitted for (a tier may refuse one,
+    /// as f16 refuses GLSL), with the reason; the others still run.
+    pub not_run: Vec<String>,
 }
 
 impl Row {
@@ -80,6 +83,14 @@ impl Row {
         };
         if !self.within_bound {
             out.push_str("; GPU OUTSIDE ITS BOUND");
+        }
+        if !self.not_run.is_empty() {
+            let targets: Vec<&str> = self
+                .not_run
+                .iter()
+                .map(|t| t.split(':').next().unwrap_or(t))
+                .collect();
+            out.push_str(&format!("; not run on {}", targets.join(", ")));
         }
         out
     }
@@ -480,6 +491,7 @@ pub fn measure(devices: &Devices, progress: &mut Progress) -> Result<Extremes, V
                 gpu_finite: true,
                 interp_finite: true,
                 within_bound: true,
+                not_run: Vec::new(),
             };
             for (k, shading) in trade::SHADINGS.into_iter().enumerate() {
                 progress.step(&format!("{} {}", trade::tier_name(tier), case.name));
@@ -505,6 +517,13 @@ pub fn measure(devices: &Devices, progress: &mut Progress) -> Result<Extremes, V
                     },
                 );
                 for target in Target::ALL {
+                    if let Err(e) = target.shaders(&compiled) {
+                        let reason = format!("{}: {e}", target.name());
+                        if !row.not_run.contains(&reason) {
+                            row.not_run.push(reason);
+                        }
+                        continue;
+                    }
                     let report = crate::gpu::validate(&compiled, &plan, devices, target)?;
                     row.within_bound &= report.passed();
                     for &(_, _, rgba) in &report.point_values {
@@ -596,6 +615,15 @@ impl Extremes {
             self.rows.iter().filter(|r| !r.within_bound).count(),
             self.adapters.join("; ")
         );
+        for row in self.rows.iter().filter(|r| !r.not_run.is_empty()) {
+            let _ = writeln!(
+                out,
+                "{} ({}) was not run on: {}.",
+                row.case,
+                trade::tier_name(row.tier),
+                row.not_run.join("; ")
+            );
+        }
         out
     }
 }
@@ -614,6 +642,7 @@ mod tests {
             gpu_finite: gpu.is_finite(),
             interp_finite: interp.is_finite(),
             within_bound: true,
+            not_run: Vec::new(),
         }
     }
 
@@ -630,6 +659,9 @@ mod tests {
         let mut r = row(0.0, 0.0);
         r.within_bound = false;
         assert_eq!(r.verdict(), "ok; GPU OUTSIDE ITS BOUND");
+        let mut r = row(0.0, 0.0);
+        r.not_run = vec!["glsl: f16 has no GLSL".into()];
+        assert_eq!(r.verdict(), "ok; not run on glsl");
     }
 
     #[test]
