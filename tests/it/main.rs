@@ -13,4 +13,5 @@ mod reference;
 mod shapes;
 mod spec_errors;
 mod specialize;
+mod trade;
 mod validators;
