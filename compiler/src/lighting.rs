@@ -22,9 +22,10 @@
 //! baseline the specialisation is measured against. Both compute the same
 //! colours.
 //!
-//! The `Fast` accuracy tier (`docs/accuracy.md`) swaps three operations:
-//! `normalize` without overflow scaling, `schlick_pow` for `pow`, and
-//! no renormalisation of interpolated per-fragment normals.
+//! The `Fast` accuracy tier (`docs/accuracy.md`) normalises with
+//! `inverseSqrt` and no overflow scaling; `Approximate` also swaps
+//! `schlick_pow` for `pow` and does not renormalise interpolated
+//! per-fragment normals.
 
 use crate::ir::{
     Binary, Builder, Builtin, Const, Expr, Handle, Input, ParamDecl, Program, Unary, Uniform,
@@ -86,7 +87,8 @@ pub fn build(scene: &Scene, options: BuildOptions) -> Program {
         b: Builder::new(!general),
         scene,
         general,
-        fast: scene.accuracy == Accuracy::Fast,
+        fast: scene.accuracy != Accuracy::Exact,
+        approximate: scene.accuracy == Accuracy::Approximate,
         params: scene
             .dynamic
             .iter()
@@ -104,8 +106,11 @@ struct Lighting<'a> {
     b: Builder,
     scene: &'a Scene,
     general: bool,
-    /// The `Fast` tier's operations (`docs/accuracy.md`).
+    /// The `Fast` and `Approximate` tiers' normalisation (`docs/accuracy.md`).
     fast: bool,
+    /// The `Approximate` tier's: Schlick's power, normals normalised per
+    /// vertex and interpolated without renormalising.
+    approximate: bool,
     params: Vec<ParamDecl>,
 }
 
@@ -227,10 +232,11 @@ impl Lighting<'_> {
         let clip = b.mul(projection, eye4);
         let eye = b.swizzle(eye4, &[0, 1, 2]);
         let mut n = b.mul(normal_matrix, normal);
-        // The Fast tier normalises per-fragment normals once, per vertex,
-        // and interpolates them without renormalising.
-        let fast_per_fragment = self.fast && self.scene.shading == Shading::PerFragment;
-        if self.scene.normalize || fast_per_fragment {
+        // The Approximate tier normalises per-fragment normals once, per
+        // vertex, and interpolates them without renormalising.
+        let approximate_per_fragment =
+            self.approximate && self.scene.shading == Shading::PerFragment;
+        if self.scene.normalize || approximate_per_fragment {
             n = normalize(b, n, self.fast);
         }
 
@@ -255,8 +261,8 @@ impl Lighting<'_> {
             Shading::PerFragment => {
                 let eye = self.b.push(Expr::Varying(eye));
                 let mut n = self.b.push(Expr::Varying(n));
-                if !self.fast {
-                    n = normalize(&mut self.b, n, false);
+                if !self.approximate {
+                    n = normalize(&mut self.b, n, self.fast);
                 }
                 if two_side {
                     // One evaluation with the face's normal and material, not two.
@@ -439,7 +445,7 @@ impl Lighting<'_> {
                     Model::Lambert => unreachable!("Lambert has no specular term"),
                 };
                 let lobe = b.max(lobe, zero);
-                let power = power(b, lobe, m.shininess, self.fast);
+                let power = power(b, lobe, m.shininess, self.fast, self.approximate);
                 let f_power = if self.scene.model == Model::NormalizedBlinnPhong {
                     // (n ⊙ VP) π N(s) (n ⊙ ĥ)^s: the weight is 0 where f_i is.
                     let weight = normalization(b, m.shininess);
@@ -604,7 +610,7 @@ impl Lighting<'_> {
         let zero = b.scalar(0.0);
         // Inside the cone the cosine is at least cos(cutoff) ≥ 0, and glpow's
         // own `x > 0` test covers the edge, so no clamp is needed.
-        let power = power(b, cosine, exponent, self.fast);
+        let power = power(b, cosine, exponent, self.fast, self.approximate);
         let spot = b.select(inside, power, zero);
         if cutoff.known.is_some() {
             return Some(spot);
@@ -647,12 +653,47 @@ fn normalization(b: &mut Builder, s: Term) -> Handle {
 }
 
 /// `x^s` for `x ≥ 0`, by the tier's method.
-fn power(b: &mut Builder, x: Handle, s: Term, fast: bool) -> Handle {
-    if fast {
-        schlick_pow(b, x, s)
-    } else {
-        gl_pow(b, x, s)
+fn power(b: &mut Builder, x: Handle, s: Term, fast: bool, approximate: bool) -> Handle {
+    if approximate {
+        return schlick_pow(b, x, s);
     }
+    match s.known.map(|v| v[0]) {
+        Some(n) if fast && n >= 1.0 && n <= MAX_SQUARING_EXPONENT && n.fract() == 0.0 => {
+            integer_pow(b, x, n as u32)
+        }
+        _ => gl_pow(b, x, s),
+    }
+}
+
+/// The largest whole exponent [`integer_pow`] computes by multiplying
+/// (GL's largest shininess): at most 7 squarings and 7 products.
+const MAX_SQUARING_EXPONENT: f64 = 128.0;
+
+/// `x^n` for a whole `n ≥ 1` by repeated squaring: `x^96 = x^64 · x^32`.
+///
+/// The `Fast` tier's power for a known whole exponent. Each product
+/// rounds once, so the relative error is at most about `n · 2⁻²⁴` (6e-6
+/// at n = 96), below `pow`'s own: `pow` inherits `exp2(n · log2 x)`'s
+/// error, `n` times `log2`'s absolute 2⁻²¹. It needs no guard: `0^n` is
+/// 0, and `x ≥ 0` keeps every product non-negative.
+fn integer_pow(b: &mut Builder, x: Handle, n: u32) -> Handle {
+    let mut result: Option<Handle> = None;
+    let mut square = x;
+    let mut rest = n;
+    loop {
+        if rest & 1 == 1 {
+            result = Some(match result {
+                Some(r) => b.mul(r, square),
+                None => square,
+            });
+        }
+        rest >>= 1;
+        if rest == 0 {
+            break;
+        }
+        square = b.mul(square, square);
+    }
+    result.expect("n >= 1 has a set bit")
 }
 
 /// `x^s` for `x ≥ 0`, with GL's `0^0 = 1` and `0^s = 0` for `s > 0`.

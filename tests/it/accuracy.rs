@@ -1,30 +1,33 @@
-//! The accuracy tiers: what `Fast` changes, and what it keeps.
+//! The accuracy tiers: what `Fast` and `Approximate` change, and what they keep.
 //!
-//! `Fast` is modelled in the IR, so the interpreter and the GPU check hold
-//! it to its own operations (`tests/it/gpu.rs`, `validators.rs`); here it is
-//! held to GL's equation where its approximations are exact, and to
+//! Each tier is modelled in the IR, so the interpreter and the GPU check
+//! hold it to its own operations (`tests/it/gpu.rs`, `validators.rs`); here
+//! it is held to GL's equation where its approximations are exact, and to
 //! finiteness everywhere.
 
 use lightc::{Accuracy, Face, Light, Material, Options, Precision, Sample, Scene, Shading};
 use lightc_tests::random::{self, Rng};
 
-fn fast(scene: &Scene) -> Scene {
+fn tier(scene: &Scene, accuracy: Accuracy) -> Scene {
     Scene {
-        accuracy: Accuracy::Fast,
+        accuracy,
         ..scene.clone()
     }
 }
 
+/// The tiers other than `Exact`.
+const CHEAPER: [Accuracy; 2] = [Accuracy::Fast, Accuracy::Approximate];
+
 #[test]
-fn fast_is_finite_on_every_spec_and_random_scene() {
+fn cheaper_tiers_are_finite_on_every_spec_and_random_scene() {
     let mut rng = Rng::new(0xfa57);
     let mut scenes: Vec<Scene> = lightc_tests::spec_paths()
         .iter()
         .map(|p| lightc::spec::load(p).unwrap())
         .collect();
     scenes.extend((0..300).map(|_| random::scene(&mut rng)));
-    for scene in scenes {
-        let compiled = lightc::compile(&fast(&scene), &Options::default()).unwrap();
+    for (scene, accuracy) in scenes.iter().flat_map(|s| CHEAPER.map(|a| (s, a))) {
+        let compiled = lightc::compile(&tier(scene, accuracy), &Options::default()).unwrap();
         for _ in 0..8 {
             let (position, normal) = random::sample(&mut rng);
             let sample = Sample { position, normal };
@@ -42,11 +45,11 @@ fn fast_is_finite_on_every_spec_and_random_scene() {
 }
 
 #[test]
-fn fast_matches_gl_where_its_approximations_are_exact() {
+fn cheaper_tiers_match_gl_where_their_approximations_are_exact() {
     // Diffuse only and spot exponents 0 (no power to approximate), per
     // vertex, unit normals and an orthonormal model-view (no
-    // renormalisation to skip): Fast differs from Exact only by the
-    // normalisation's rounding.
+    // renormalisation to skip): Fast and Approximate differ from Exact
+    // only by the normalisation's rounding.
     let mut rng = Rng::new(0xd1ff);
     for _ in 0..200 {
         let mut scene = random::scene(&mut rng);
@@ -56,18 +59,45 @@ fn fast_matches_gl_where_its_approximations_are_exact() {
         for light in &mut scene.lights {
             light.spot_exponent = 0.0;
         }
-        let compiled = lightc::compile(&fast(&scene), &Options::default()).unwrap();
+        for accuracy in CHEAPER {
+            let compiled = lightc::compile(&tier(&scene, accuracy), &Options::default()).unwrap();
+            for _ in 0..8 {
+                let (position, normal) = random::sample(&mut rng);
+                let len = normal.iter().map(|x| x * x).sum::<f64>().sqrt();
+                let normal = normal.map(|x| x / len);
+                let sample = Sample { position, normal };
+                let got = compiled.eval(&sample, Face::Front, Precision::F64);
+                let want = lightc::reference::shade(&scene, position, normal, Face::Front);
+                for (g, w) in got.iter().zip(want) {
+                    assert!(
+                        (g - w).abs() <= 1e-12 * w.abs().max(1.0),
+                        "{accuracy:?}: {got:?} vs {want:?}\n{scene:#?}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn fast_keeps_gl_powers_and_per_fragment_normals() {
+    // Fast changes only how vectors are normalised: on every random scene
+    // (powers, spots, per-fragment shading with non-unit normals and
+    // scaling model-views) its f64 colour is GL's to within the rounding
+    // that inverseSqrt's form adds, far below 1/255.
+    let mut rng = Rng::new(0xfa51);
+    for _ in 0..300 {
+        let scene = random::scene(&mut rng);
+        let compiled = lightc::compile(&tier(&scene, Accuracy::Fast), &Options::default()).unwrap();
         for _ in 0..8 {
             let (position, normal) = random::sample(&mut rng);
-            let len = normal.iter().map(|x| x * x).sum::<f64>().sqrt();
-            let normal = normal.map(|x| x / len);
-            let got = compiled.eval(&Sample { position, normal }, Face::Front, Precision::F64);
-            let want = lightc::reference::shade(&scene, position, normal, Face::Front);
-            for (g, w) in got.iter().zip(want) {
-                assert!(
-                    (g - w).abs() <= 1e-12 * w.abs().max(1.0),
-                    "{got:?} vs {want:?}\n{scene:#?}"
-                );
+            for face in [Face::Front, Face::Back] {
+                let sample = Sample { position, normal };
+                let got = compiled.eval(&sample, face, Precision::F64);
+                let want = lightc::reference::shade(&scene, position, normal, face);
+                for (g, w) in got.iter().zip(want) {
+                    assert!((g - w).abs() <= 1e-9, "{got:?} vs {want:?}\n{scene:#?}");
+                }
             }
         }
     }
@@ -86,7 +116,7 @@ fn schlick_power_is_exact_at_its_ends_and_keeps_zero_to_the_zero() {
     };
     for shininess in [0.0, 1.0, 37.5, 128.0] {
         let scene = Scene {
-            accuracy: Accuracy::Fast,
+            accuracy: Accuracy::Approximate,
             scene_ambient: [0.0, 0.0, 0.0, 1.0],
             front: Material {
                 shininess,

@@ -650,9 +650,10 @@ fn dynamic_light_uniforms_take_several_values() {
 }
 
 #[test]
-fn fast_tier_shaders_pass_too() {
-    // The Fast tier's own operations (inverseSqrt, Schlick's power) are in
-    // the IR, so the GPU is held to the interpreter of the Fast program.
+fn cheaper_tier_shaders_pass_too() {
+    // The Fast and Approximate tiers' own operations (inverseSqrt,
+    // Schlick's power) are in the IR, so the GPU is held to the
+    // interpreter of each tier's program.
     let Some(devices) = devices() else { return };
     print_adapters(&devices);
     let options = ValidateOptions {
@@ -662,12 +663,11 @@ fn fast_tier_shaders_pass_too() {
         both_shadings: true,
     };
     let mut tally = Tally::default();
-    for path in lightc_tests::spec_paths() {
+    for (path, accuracy) in lightc_tests::spec_paths().into_iter().flat_map(|p| {
+        [lightc::Accuracy::Fast, lightc::Accuracy::Approximate].map(|a| (p.clone(), a))
+    }) {
         let scene = lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
-        let scene = Scene {
-            accuracy: lightc::Accuracy::Fast,
-            ..scene
-        };
+        let scene = Scene { accuracy, ..scene };
         let reports = gpu::validate_scene(
             &scene,
             &Options::default(),
@@ -677,8 +677,8 @@ fn fast_tier_shaders_pass_too() {
         )
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         for report in &reports {
-            tally.add(&format!("{} (Fast)", path.display()), report);
+            tally.add(&format!("{} ({accuracy:?})", path.display()), report);
         }
     }
-    tally.finish("Fast-tier specs");
+    tally.finish("Fast- and Approximate-tier specs");
 }

@@ -80,9 +80,13 @@ fn trade_errors_follow_the_tier_and_the_frequency() {
         exact_pv.errors[1].mean < exact_pv.errors[0].mean / 2.0,
         "{exact_pv:?}"
     );
-    // Fast's Schlick power is broader than pow at s = 96.
+    // Fast keeps GL's powers and renormalises: per fragment it is within
+    // a step of GL. Approximate's Schlick power is broader than pow at
+    // s = 96, by far more than a step.
     let fast_pf = row(Accuracy::Fast, Shading::PerFragment);
-    assert!(fast_pf.max_error() > ONE_STEP, "{fast_pf:?}");
+    assert!(fast_pf.max_error() < ONE_STEP, "{fast_pf:?}");
+    let approximate_pf = row(Accuracy::Approximate, Shading::PerFragment);
+    assert!(approximate_pf.max_error() > ONE_STEP, "{approximate_pf:?}");
     // Without timing, the output is the same from run to run.
     let csv = result.csv();
     assert_eq!(csv.lines().count(), 1 + result.rows.len() * 2);
@@ -185,8 +189,11 @@ fn every_tier_is_finite_at_every_extreme() {
         // the specs' precision, in every tier (the extremes are where a
         // driver would differ).
         assert!(row.within_bound, "outside its bound: {row:?}");
-        // Exact and Fast emit for every target, so they run on all three.
-        if matches!(row.tier, Accuracy::Exact | Accuracy::Fast) {
+        // These tiers emit for every target, so they run on all three.
+        if matches!(
+            row.tier,
+            Accuracy::Exact | Accuracy::Fast | Accuracy::Approximate
+        ) {
             assert!(row.not_run.is_empty(), "{row:?}");
         }
         // The table says plainly where a tier misses GL by more than a step.

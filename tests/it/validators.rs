@@ -21,8 +21,9 @@ const GLSL_VERSIONS: [GlslVersion; 3] = [
     GlslVersion::Desktop(450),
 ];
 
-/// Every spec, in each shading frequency, compiled four ways: specialised,
-/// everything on, with every parameter dynamic, and in the `Fast` tier.
+/// Every spec, in each shading frequency, compiled five ways: specialised,
+/// everything on, with every parameter dynamic, and in the `Fast` and
+/// `Approximate` tiers.
 fn all_variants() -> Vec<(String, Compiled)> {
     let mut out = Vec::new();
     for path in lightc_tests::spec_paths() {
@@ -39,11 +40,16 @@ fn all_variants() -> Vec<(String, Compiled)> {
                 accuracy: lightc::Accuracy::Fast,
                 ..scene.clone()
             };
+            let approximate = lightc::Scene {
+                accuracy: lightc::Accuracy::Approximate,
+                ..scene.clone()
+            };
             for (variant, scene, specialize) in [
                 ("specialised", &scene, Specialize::Full),
                 ("everything-on", &scene, Specialize::None),
                 ("all-dynamic", &dynamic, Specialize::Full),
                 ("fast", &fast, Specialize::Full),
+                ("approximate", &approximate, Specialize::Full),
             ] {
                 let options = Options {
                     specialize,

@@ -41,7 +41,7 @@ use crate::{Accuracy, Compiled, EmitError, Face, Options, Scene, Shading};
 
 /// The accuracy tiers the trade measures, in table order. The first is the
 /// baseline of the throughput ratio (with per-fragment shading).
-pub const TIERS: &[Accuracy] = &[Accuracy::Exact, Accuracy::Fast];
+pub const TIERS: &[Accuracy] = &[Accuracy::Exact, Accuracy::Fast, Accuracy::Approximate];
 
 /// The shading frequencies, in table order.
 pub const SHADINGS: [Shading; 2] = [Shading::PerVertex, Shading::PerFragment];

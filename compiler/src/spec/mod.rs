@@ -53,11 +53,13 @@ pub enum Accuracy {
     /// everywhere, at every extreme the guards cover.
     #[default]
     Exact,
-    /// Cheaper operations with measured error: `inverseSqrt`
-    /// normalisation without overflow scaling, Schlick's rational
-    /// approximation of the powers, and no renormalisation of the
-    /// interpolated normal.
+    /// `inverseSqrt` normalisation without overflow scaling, everything
+    /// else as `Exact`: within 1/255 of GL except at extreme distances.
     Fast,
+    /// `Fast`, plus Schlick's rational approximation of the powers and no
+    /// renormalisation of the interpolated normal: the cheapest shader,
+    /// with a broader highlight.
+    Approximate,
 }
 
 /// A material: GL's `glMaterialfv` state for one face.
