@@ -658,7 +658,7 @@ fn power(b: &mut Builder, x: Handle, s: Term, fast: bool, approximate: bool) -> 
         return schlick_pow(b, x, s);
     }
     match s.known.map(|v| v[0]) {
-        Some(n) if fast && n >= 1.0 && n <= MAX_SQUARING_EXPONENT && n.fract() == 0.0 => {
+        Some(n) if fast && (1.0..=MAX_SQUARING_EXPONENT).contains(&n) && n.fract() == 0.0 => {
             integer_pow(b, x, n as u32)
         }
         _ => gl_pow(b, x, s),
