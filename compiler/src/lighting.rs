@@ -24,14 +24,26 @@
 //! The `Fast` accuracy tier (`docs/accuracy.md`) swaps three operations:
 //! `normalize` without overflow scaling, `schlick_pow` for `pow`, and
 //! no renormalisation of interpolated per-fragment normals.
+//!
+//! The `Half` tier keeps `Exact`'s operations and moves each light's
+//! unit-vector arithmetic into `f16` (`Lighting::work`): `n`, `VP`, the
+//! eye vector and `−ŝ` are converted once they are unit vectors, and
+//! `n ⊙ VP`, the half vector and its lobe, the specular power and the
+//! spot's cosine and power are computed in `f16`; the three factors the
+//! colours are scaled by come back to `f32`. Every `f16` value there is
+//! bounded by a small constant, so none can overflow 65504.
 
 use crate::ir::{
-    Binary, Builder, Builtin, Const, Expr, Handle, Input, ParamDecl, Program, Unary, Uniform,
+    Binary, Builder, Builtin, Const, Expr, Handle, Input, ParamDecl, Program, Scalar, Unary,
+    Uniform,
 };
 use crate::spec::{Accuracy, LightField, MaterialField, Model, Param, Scene, Shading, Side};
 
 /// The smallest attenuation denominator: f32's least positive normal.
 pub const MIN_ATTENUATION_DENOMINATOR: f64 = f32::MIN_POSITIVE as f64;
+
+/// f16's least positive normal, 2⁻¹⁴: the `Half` tier's floor under `h·h`.
+pub const F16_MIN_NORMAL: f64 = 1.0 / 16384.0;
 
 /// How much the shader is specialised to its scene.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -72,6 +84,11 @@ pub fn build(scene: &Scene, options: BuildOptions) -> Program {
         scene,
         general,
         fast: scene.accuracy == Accuracy::Fast,
+        work: if scene.accuracy == Accuracy::Half {
+            Scalar::F16
+        } else {
+            Scalar::F32
+        },
         params: scene
             .dynamic
             .iter()
@@ -91,6 +108,9 @@ struct Lighting<'a> {
     general: bool,
     /// The `Fast` tier's operations (`docs/accuracy.md`).
     fast: bool,
+    /// The precision of the per-light unit-vector arithmetic: `F16` in
+    /// the `Half` tier, else `F32` (every conversion is then the identity).
+    work: Scalar,
     params: Vec<ParamDecl>,
 }
 
@@ -202,7 +222,10 @@ impl Lighting<'_> {
         // The Fast tier normalises per-fragment normals once, per vertex,
         // and interpolates them without renormalising.
         let fast_per_fragment = self.fast && self.scene.shading == Shading::PerFragment;
-        if self.scene.normalize || fast_per_fragment {
+        // The Half tier needs a unit normal per vertex too: a longer one
+        // would let `(n ⊙ ĥ)^s` overflow f16 (1.1^128 > 65504).
+        let half_per_vertex = self.work == Scalar::F16 && self.scene.shading == Shading::PerVertex;
+        if self.scene.normalize || fast_per_fragment || half_per_vertex {
             n = normalize(b, n, self.fast);
         }
 
@@ -274,7 +297,10 @@ impl Lighting<'_> {
     /// The colour at eye-space point `eye` with normal `n`: the whole equation.
     fn shade(&mut self, eye: Handle, n: Handle, m: &MaterialTerms) -> Handle {
         let zero3 = self.b.vec3([0.0; 3]);
-        let zero = self.b.scalar(0.0);
+        let work = self.work;
+        // The unit normal in the working precision, and that precision's 0.
+        let n = self.b.convert(n, work);
+        let zero = self.b.scalar_like(0.0, n);
 
         // e_cm + a_cm * a_cs
         let scene_ambient = self.rgb(Param::SceneAmbient);
@@ -296,9 +322,11 @@ impl Lighting<'_> {
             }
             (false, None) => infinite,
         };
+        let to_eye = self.b.convert(to_eye, work);
 
         for index in 0..self.scene.lights.len() {
             let (vp, attenuation) = self.light_vector(index, eye);
+            let vp = self.b.convert(vp, work);
             let spot = self.spot_factor(index, vp);
             let b = &mut self.b;
             let scale = match (attenuation, spot) {
@@ -315,7 +343,8 @@ impl Lighting<'_> {
             let light_diffuse = self.rgb(Param::Light(index, LightField::Diffuse));
             let diffuse_color = self.product(m.diffuse, light_diffuse);
             let b = &mut self.b;
-            let diffuse = b.mul(n_dot_vp, diffuse_color.h);
+            let diffuse_factor = b.convert(n_dot_vp, Scalar::F32);
+            let diffuse = b.mul(diffuse_factor, diffuse_color.h);
             let mut term = b.add(ambient.h, diffuse);
 
             // f_i (n ⊙ ĥ)^s s_cm * s_cli
@@ -343,16 +372,20 @@ impl Lighting<'_> {
                     Model::Lambert => unreachable!("Lambert has no specular term"),
                 };
                 let lobe = b.max(lobe, zero);
-                let power = power(b, lobe, m.shininess, self.fast);
+                let shininess = convert_term(b, m.shininess, work);
+                let power = power(b, lobe, shininess, self.fast);
                 let f_power = if self.scene.model == Model::NormalizedBlinnPhong {
                     // (n ⊙ VP) π N(s) (n ⊙ ĥ)^s: the weight is 0 where f_i is.
+                    // The weight depends on s alone, and is computed in f32.
                     let weight = normalization(b, m.shininess);
+                    let weight = b.convert(weight, work);
                     let weighted = b.mul(n_dot_vp, weight);
                     b.mul(weighted, power)
                 } else {
                     let lit = b.binary(Binary::Greater, n_dot_vp, zero);
                     b.select(lit, power, zero)
                 };
+                let f_power = b.convert(f_power, Scalar::F32);
                 specular = b.mul(f_power, specular_color.h);
             }
             let b = &mut self.b;
@@ -480,6 +513,7 @@ impl Lighting<'_> {
         }
         let direction = self.param(Param::Light(index, LightField::SpotDirection));
         let exponent = self.param(Param::Light(index, LightField::SpotExponent));
+        let work = self.work;
         let b = &mut self.b;
         // P_pli V ⊙ ŝ = (−VP) · ŝ = VP · (−ŝ).
         let minus_s = match direction.known {
@@ -492,17 +526,23 @@ impl Lighting<'_> {
                 b.unary(Unary::Neg, s)
             }
         };
+        // `vp` is in the working precision already.
+        let minus_s = b.convert(minus_s, work);
         let cosine = b.dot(vp, minus_s);
-        let inside = b.binary(Binary::GreaterEqual, cosine, cutoff.h);
-        let zero = b.scalar(0.0);
+        let cutoff_cosine = b.convert(cutoff.h, work);
+        let inside = b.binary(Binary::GreaterEqual, cosine, cutoff_cosine);
+        let zero = b.scalar_like(0.0, cosine);
         // Inside the cone the cosine is at least cos(cutoff) ≥ 0, and glpow's
         // own `x > 0` test covers the edge, so no clamp is needed.
+        let exponent = convert_term(b, exponent, work);
         let power = power(b, cosine, exponent, self.fast);
         let spot = b.select(inside, power, zero);
+        let spot = b.convert(spot, Scalar::F32);
         if cutoff.known.is_some() {
             return Some(spot);
         }
         // A run-time cutoff may be 180 (cosine −1): no spot at all then.
+        let zero = b.scalar(0.0);
         let one = b.scalar(1.0);
         let none = b.binary(Binary::Less, cutoff.h, zero);
         Some(b.select(none, one, spot))
@@ -539,6 +579,14 @@ fn normalization(b: &mut Builder, s: Term) -> Handle {
     b.div(one, denominator)
 }
 
+/// A term in another precision; its known value, if any, is unchanged.
+fn convert_term(b: &mut Builder, t: Term, scalar: Scalar) -> Term {
+    Term {
+        h: b.convert(t.h, scalar),
+        known: t.known,
+    }
+}
+
 /// `x^s` for `x ≥ 0`, by the tier's method.
 fn power(b: &mut Builder, x: Handle, s: Term, fast: bool) -> Handle {
     if fast {
@@ -550,8 +598,8 @@ fn power(b: &mut Builder, x: Handle, s: Term, fast: bool) -> Handle {
 
 /// `x^s` for `x ≥ 0`, with GL's `0^0 = 1` and `0^s = 0` for `s > 0`.
 fn gl_pow(b: &mut Builder, x: Handle, s: Term) -> Handle {
-    let one = b.scalar(1.0);
-    let zero = b.scalar(0.0);
+    let one = b.scalar_like(1.0, x);
+    let zero = b.scalar_like(0.0, x);
     if s.is_known_zero(1) {
         return one;
     }
@@ -576,8 +624,8 @@ fn gl_pow(b: &mut Builder, x: Handle, s: Term) -> Handle {
 /// can vanish for `s > 1`, and a non-unit normal (GL without `normalize`)
 /// can give `x > 1`; the tier's error tables measure what that costs.
 fn schlick_pow(b: &mut Builder, x: Handle, s: Term) -> Handle {
-    let one = b.scalar(1.0);
-    let zero = b.scalar(0.0);
+    let one = b.scalar_like(1.0, x);
+    let zero = b.scalar_like(0.0, x);
     if s.is_known_zero(1) {
         return one;
     }
@@ -618,9 +666,17 @@ fn normalize_with_length(b: &mut Builder, v: Handle, fast: bool) -> (Handle, Han
 /// scaling of [`safe_normalize`]: `v·v` overflows f32 for `|v|` above
 /// about 1.8e19 (the direction then becomes 0) and underflows below about
 /// 1e-19; the `Fast` tier trades those extremes for two operations fewer.
+///
+/// For an `f16` vector the floor is f16's least normal, 2⁻¹⁴: the result
+/// is then shorter than 1 for `|v| < 2⁻⁷` (`docs/accuracy.md`, `Half`).
 fn fast_normalize_with_length(b: &mut Builder, v: Handle) -> (Handle, Handle) {
     let squared = b.dot(v, v);
-    let floor = b.scalar(MIN_ATTENUATION_DENOMINATOR);
+    let least = if b.ty(v).is_half() {
+        F16_MIN_NORMAL
+    } else {
+        MIN_ATTENUATION_DENOMINATOR
+    };
+    let floor = b.scalar_like(least, v);
     let squared_floored = b.max(squared, floor);
     let inverse = b.unary(Unary::InverseSqrt, squared_floored);
     let unit = b.mul(v, inverse);

@@ -261,7 +261,11 @@ impl From<lightc::Error> for Failure {
 
 impl From<lightc::EmitError> for Failure {
     fn from(e: lightc::EmitError) -> Failure {
-        lightc::Error::Emit(e).into()
+        match e {
+            // The spec asks for what the target cannot do: bad input.
+            e @ lightc::EmitError::Unsupported { .. } => Failure::input(format!("error: {e}")),
+            e => lightc::Error::Emit(e).into(),
+        }
     }
 }
 
@@ -561,6 +565,14 @@ fn validate(
     let mut failed = false;
     let mut out = String::new();
     for &t in &targets {
+        if !t.accepts(scene.accuracy) {
+            // Said in the table, not skipped silently: GLSL has no f16 here.
+            out.push_str(
+                "glsl: skipped: the `Half` accuracy tier computes in f16, \
+                 which lightc's GLSL output cannot express (WGSL and SPIR-V are checked)\n",
+            );
+            continue;
+        }
         let reports =
             lightc::gpu::validate_scene(&scene, &compile_options, &options, &devices, &[t])
                 .map_err(|e| Failure::input(format!("error: {}: {e}", t.name())))?;

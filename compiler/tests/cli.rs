@@ -126,6 +126,36 @@ fn eval_back_face_of_a_two_sided_scene() {
 }
 
 #[test]
+fn half_tier_has_no_glsl() {
+    // A clear error naming the tier and what is allowed, exit 1, no panic;
+    // the same spec compiles to WGSL and SPIR-V.
+    let out = lightc(&[
+        "compile",
+        "specs/half.ron",
+        "--target",
+        "glsl",
+        "--stage",
+        "fragment",
+    ]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let message = stderr(&out);
+    assert!(
+        message.starts_with("error: the `Half` accuracy tier cannot be compiled to GLSL")
+            && message.contains("allowed: `--target wgsl`, `spirv` or `spirv-asm`"),
+        "{message}"
+    );
+    assert!(
+        !message.contains("panicked") && !message.contains("internal"),
+        "{message}"
+    );
+    assert!(stdout(&out).is_empty());
+    for target in ["wgsl", "spirv-asm"] {
+        let out = lightc(&["compile", "specs/half.ron", "--target", target]);
+        assert_eq!(out.status.code(), Some(0), "{target}: {}", stderr(&out));
+    }
+}
+
+#[test]
 fn glsl_needs_a_stage_or_an_output() {
     let out = lightc(&["compile", "specs/gl_defaults.ron", "--target", "glsl"]);
     assert_eq!(out.status.code(), Some(2));
@@ -264,6 +294,9 @@ fn output_is_byte_identical_across_processes() {
     // exactly (no hash-map order, no addresses, no build-profile switches).
     for spec in specs() {
         for target in ["wgsl", "spirv", "spirv-asm", "glsl"] {
+            if target == "glsl" && spec == "specs/half.ron" {
+                continue; // no GLSL for the Half tier: `half_tier_has_no_glsl`
+            }
             let run = |n: usize| {
                 let stem = spec.trim_start_matches("specs/").trim_end_matches(".ron");
                 let base = scratch(&format!("det-{n}-{stem}-{target}"));

@@ -274,7 +274,8 @@ impl Gpu {
     /// Opens a headless adapter and device on `backend`.
     ///
     /// Passthrough shaders are requested where the adapter offers them (it
-    /// must, for SPIR-V on Vulkan and GLSL on GL).
+    /// must, for SPIR-V on Vulkan and GLSL on GL), and so is `SHADER_F16`,
+    /// which shaders computing in `f16` need ([`Gpu::has_f16`]).
     pub fn new(backend: Backend) -> Result<Gpu, RuntimeError> {
         pollster::block_on(Gpu::new_async(backend))
     }
@@ -296,7 +297,9 @@ impl Gpu {
             .await
             .map_err(|_| RuntimeError::NoAdapter(backend))?;
         let info = adapter.get_info();
-        let required_features = adapter.features() & wgpu::Features::PASSTHROUGH_SHADERS;
+        // f16 arithmetic (lightc's `Half` tier) where the adapter has it.
+        let required_features =
+            adapter.features() & (wgpu::Features::PASSTHROUGH_SHADERS | wgpu::Features::SHADER_F16);
         let (device, queue) = adapter
             .request_device(&wgpu::DeviceDescriptor {
                 label: Some("lightc-runtime"),
@@ -355,6 +358,12 @@ impl Gpu {
             ));
         }
         name
+    }
+
+    /// Whether the device was opened with `Features::SHADER_F16`: `f16`
+    /// arithmetic in WGSL (`enable f16;`) and SPIR-V (`Float16`).
+    pub fn has_f16(&self) -> bool {
+        self.device.features().contains(wgpu::Features::SHADER_F16)
     }
 
     /// The adapter's description as wgpu reports it.

@@ -105,18 +105,14 @@ fn every_spec_in_both_frequencies_on_every_target() {
     let mut tally = Tally::default();
     for path in lightc_tests::spec_paths() {
         let scene = lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
-        let reports = gpu::validate_scene(
-            &scene,
-            &Options::default(),
-            &options,
-            &devices,
-            &Target::ALL,
-        )
-        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let targets = Target::accepting(scene.accuracy);
+        let reports =
+            gpu::validate_scene(&scene, &Options::default(), &options, &devices, &targets)
+                .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         assert_eq!(
             reports.len(),
-            6,
-            "{}: 3 targets × 2 frequencies",
+            2 * targets.len(),
+            "{}: every target that takes the tier × 2 frequencies",
             path.display()
         );
         for report in &reports {
@@ -530,7 +526,8 @@ fn everything_on_shaders_pass_too() {
     let mut tally = Tally::default();
     for path in lightc_tests::spec_paths() {
         let scene = lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
-        let reports = gpu::validate_scene(&scene, &compile, &options, &devices, &Target::ALL)
+        let targets = Target::accepting(scene.accuracy);
+        let reports = gpu::validate_scene(&scene, &compile, &options, &devices, &targets)
             .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         for report in &reports {
             tally.add(&format!("{} (everything on)", path.display()), report);
@@ -644,4 +641,44 @@ fn fast_tier_shaders_pass_too() {
         }
     }
     tally.finish("Fast-tier specs");
+}
+
+#[test]
+fn half_tier_shaders_pass_too() {
+    // The Half tier's f16 arithmetic is in the IR, and the f32 interpreter
+    // rounds each f16 operation to f16, so the GPU's f16 shaders are held
+    // to it under the specs' half-precision rules (`docs/tolerances.md`).
+    // GLSL does not take the tier; lavapipe has `SHADER_F16`.
+    let Some(devices) = devices() else { return };
+    print_adapters(&devices);
+    let vulkan = devices.get(lightc::gpu::Backend::Vulkan).unwrap();
+    assert!(
+        vulkan.has_f16(),
+        "{} lacks SHADER_F16",
+        vulkan.adapter_name()
+    );
+    let options = ValidateOptions {
+        samples: 48,
+        model_views: 2,
+        triangles: 4,
+        both_shadings: true,
+    };
+    let targets = Target::accepting(lightc::Accuracy::Half);
+    assert_eq!(targets, [Target::Wgsl, Target::SpirV]);
+    let mut tally = Tally::default();
+    for path in lightc_tests::spec_paths() {
+        let scene = lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        let scene = Scene {
+            accuracy: lightc::Accuracy::Half,
+            ..scene
+        };
+        let reports =
+            gpu::validate_scene(&scene, &Options::default(), &options, &devices, &targets)
+                .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert_eq!(reports.len(), 4, "{}", path.display());
+        for report in &reports {
+            tally.add(&format!("{} (Half)", path.display()), report);
+        }
+    }
+    tally.finish("Half-tier specs");
 }

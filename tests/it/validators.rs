@@ -21,8 +21,9 @@ const GLSL_VERSIONS: [GlslVersion; 3] = [
     GlslVersion::Desktop(450),
 ];
 
-/// Every spec, in each shading frequency, compiled four ways: specialised,
-/// everything on, with every parameter dynamic, and in the `Fast` tier.
+/// Every spec, in each shading frequency, compiled five ways: specialised,
+/// everything on, with every parameter dynamic, and in the `Fast` and
+/// `Half` tiers.
 fn all_variants() -> Vec<(String, Compiled)> {
     let mut out = Vec::new();
     for path in lightc_tests::spec_paths() {
@@ -39,11 +40,17 @@ fn all_variants() -> Vec<(String, Compiled)> {
                 accuracy: lightc::Accuracy::Fast,
                 ..scene.clone()
             };
+            let half = lightc::Scene {
+                accuracy: lightc::Accuracy::Half,
+                ..scene.clone()
+            };
             for (variant, scene, specialize) in [
                 ("specialised", &scene, Specialize::Full),
                 ("everything-on", &scene, Specialize::None),
                 ("all-dynamic", &dynamic, Specialize::Full),
                 ("fast", &fast, Specialize::Full),
+                ("half", &half, Specialize::Full),
+                ("half-everything-on", &half, Specialize::None),
             ] {
                 let options = Options {
                     specialize,
@@ -105,12 +112,15 @@ fn wgsl_round_trips_through_naga() {
                 e.emit_to_string(&wgsl)
             )
         });
-        naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::empty(),
-        )
-        .validate(&module)
-        .unwrap_or_else(|e| panic!("{name}: naga rejects our WGSL: {e:?}\n{wgsl}"));
+        // f16 needs its capability; every other module must pass without it.
+        let capabilities = if compiled.lowered().half {
+            naga::valid::Capabilities::SHADER_FLOAT16
+        } else {
+            naga::valid::Capabilities::empty()
+        };
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), capabilities)
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{name}: naga rejects our WGSL: {e:?}\n{wgsl}"));
     }
 }
 
@@ -157,6 +167,16 @@ fn glsl_passes_glslang() {
     let mut failures = Vec::new();
     let mut checked = 0;
     for (name, compiled) in all_variants() {
+        if compiled.scene().accuracy == lightc::Accuracy::Half {
+            // No GLSL for f16: the emitter says so (`it/half.rs` checks the message).
+            assert!(
+                compiled
+                    .glsl(GlslVersion::Desktop(450), Stage::Fragment)
+                    .is_err(),
+                "{name}"
+            );
+            continue;
+        }
         for version in GLSL_VERSIONS {
             for stage in Stage::ALL {
                 let source = compiled.glsl(version, stage).unwrap();

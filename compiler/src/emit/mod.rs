@@ -27,6 +27,21 @@ pub enum EmitError {
     /// The SPIR-V words could not be read back for disassembly.
     #[error("SPIR-V disassembly: {0}")]
     Disassembly(String),
+    /// The scene's accuracy tier cannot be expressed in this target.
+    #[error(
+        "the `{tier}` accuracy tier cannot be compiled to {target}: {reason}; \
+         allowed: {allowed}"
+    )]
+    Unsupported {
+        /// The tier, as the spec writes it.
+        tier: &'static str,
+        /// The target.
+        target: &'static str,
+        /// Why not.
+        reason: &'static str,
+        /// What would work instead.
+        allowed: &'static str,
+    },
 }
 
 /// A shader stage, for the one-stage-per-file GLSL output.
@@ -154,6 +169,10 @@ pub fn spirv(lowered: &Lowered, options: SpirvOptions) -> Result<Vec<u32>, EmitE
     let spv_options = naga::back::spv::Options {
         lang_version: (1, 0),
         flags,
+        // lightc's shader I/O is f32 in every tier, so an f16 module needs
+        // no `StorageInputOutput16`. (naga declares the two 16-bit buffer
+        // capabilities with any f16 type; wgpu's `SHADER_F16` includes them.)
+        use_storage_input_output_16: false,
         ..naga::back::spv::Options::default()
     };
     Ok(naga::back::spv::write_vec(
@@ -216,6 +235,16 @@ pub fn spirv_disassemble(words: &[u32]) -> Result<String, EmitError> {
 /// versions that allow it (420 and up, ES 310 and up).
 pub fn glsl(lowered: &Lowered, version: GlslVersion, stage: Stage) -> Result<String, EmitError> {
     use naga::back::glsl;
+    if lowered.half {
+        return Err(EmitError::Unsupported {
+            tier: "Half",
+            target: "GLSL",
+            reason: "it computes in f16, which GLSL has only through extensions \
+                     that naga's GLSL writer does not emit",
+            allowed: "`--target wgsl`, `spirv` or `spirv-asm` for `accuracy: Half`, \
+                      or `accuracy: Exact` or `Fast` for GLSL",
+        });
+    }
     let mut binding_map = glsl::BindingMap::default();
     binding_map.insert(
         naga::ResourceBinding {

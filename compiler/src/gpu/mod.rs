@@ -70,6 +70,20 @@ impl Target {
     /// Every target.
     pub const ALL: [Target; 3] = [Target::Wgsl, Target::SpirV, Target::Glsl];
 
+    /// Whether lightc compiles a tier to this target: GLSL takes every
+    /// tier but `Half`, whose f16 it cannot express.
+    pub fn accepts(self, accuracy: crate::Accuracy) -> bool {
+        !(self == Target::Glsl && accuracy == crate::Accuracy::Half)
+    }
+
+    /// The targets that take a tier, in [`Target::ALL`]'s order.
+    pub fn accepting(accuracy: crate::Accuracy) -> Vec<Target> {
+        Target::ALL
+            .into_iter()
+            .filter(|t| t.accepts(accuracy))
+            .collect()
+    }
+
     /// The backend this target runs on.
     pub fn backend(self) -> Backend {
         match self {
@@ -764,6 +778,13 @@ pub fn validate(
     let gpu = devices
         .get(target.backend())
         .map_err(|e| ValidateError::Runtime(RuntimeError::Mismatch(e)))?;
+    if compiled.lowered().half && !gpu.has_f16() {
+        return Err(ValidateError::Setup(format!(
+            "the `Half` accuracy tier computes in f16, and the adapter {} has no \
+             `Features::SHADER_F16`",
+            gpu.adapter_name()
+        )));
+    }
     let mut report = plan.run(compiled, gpu, target)?;
     report.adapter = gpu.adapter_name();
     report.skipped_triangles = plan.skipped_triangles;

@@ -16,6 +16,10 @@
 //! - `max`, `min`, `clamp`, `abs`, negation, selects are exact.
 //! - Any subnormal input or result may be flushed to zero.
 //!
+//! Each rule is stated for a [`Format`]: [`F32`] for `f32` nodes, [`F16`]
+//! for the `Half` tier's `f16` nodes, whose allowances the specs give
+//! separately (`docs/tolerances.md`, "f16").
+//!
 //! A comparison whose operands' intervals overlap may go either way on a
 //! GPU: it is [`Truth::Either`]. A select on it takes the hull of both
 //! branches, unless the caller forces the condition ([`color`] does, for up
@@ -51,6 +55,127 @@ pub const EXP2_ULP: f64 = 3.0;
 /// How many ambiguous comparisons [`color`] enumerates before it falls back
 /// to hulls.
 pub const MAX_FORCED: usize = 4;
+
+/// A float format and the precision the WGSL and Vulkan specs allow its
+/// operations: what every rule below is parametrised by.
+#[derive(Clone, Copy, Debug)]
+pub struct Format {
+    /// Half an ULP, relative: 2⁻²⁴ (f32), 2⁻¹¹ (f16).
+    pub unit_roundoff: f64,
+    /// The smallest positive normal: 2⁻¹²⁶, 2⁻¹⁴.
+    pub min_normal: f64,
+    /// The smallest positive subnormal, the ULP below `min_normal`: 2⁻¹⁴⁹, 2⁻²⁴.
+    pub ulp_subnormal: f64,
+    /// `/`'s ULP allowance for divisors in [1/`div_range`, `div_range`].
+    pub div_ulp: f64,
+    /// 2¹²⁶ (f32), 2¹⁴ (f16).
+    pub div_range: f64,
+    /// `inverseSqrt`'s ULP allowance: 2 (f32), 1 (f16).
+    pub inverse_sqrt_ulp: f64,
+    /// `log2`'s ULP allowance outside [0.5, 2]: 3.
+    pub log2_ulp: f64,
+    /// `log2`'s absolute allowance inside [0.5, 2]: 2⁻²¹ (f32), 2⁻⁷ (f16).
+    pub log2_absolute: f64,
+    /// The constant part of `exp2`'s `c + 2|x|` ULP: 3 (f32), 1 (f16).
+    pub exp2_ulp: f64,
+    /// The largest value at most `x` on the format's grid.
+    pub down: fn(f64) -> f64,
+    /// The smallest value at least `x` on the format's grid.
+    pub up: fn(f64) -> f64,
+}
+
+/// `f32`: the WGSL and Vulkan specs' single-precision column.
+pub const F32: Format = Format {
+    unit_roundoff: UNIT_ROUNDOFF,
+    min_normal: MIN_NORMAL,
+    ulp_subnormal: ULP_SUBNORMAL,
+    div_ulp: DIV_ULP,
+    div_range: 8.507_059_173_023_462e37, // 2¹²⁶
+    inverse_sqrt_ulp: INVERSE_SQRT_ULP,
+    log2_ulp: LOG2_ULP,
+    log2_absolute: LOG2_ABSOLUTE,
+    exp2_ulp: EXP2_ULP,
+    down: down32,
+    up: up32,
+};
+
+/// `f16`: the specs' half-precision column (Vulkan, "Precision and
+/// Operation of SPIR-V Instructions"; WGSL, "Floating Point Accuracy").
+pub const F16: Format = Format {
+    unit_roundoff: 1.0 / 2048.0,
+    min_normal: 1.0 / 16384.0,
+    ulp_subnormal: 1.0 / 16_777_216.0,
+    div_ulp: 2.5,
+    div_range: 16384.0,
+    inverse_sqrt_ulp: 1.0,
+    log2_ulp: 3.0,
+    log2_absolute: 1.0 / 128.0,
+    exp2_ulp: 1.0,
+    down: down16,
+    up: up16,
+};
+
+impl Format {
+    /// The format of a node of type `ty`.
+    pub fn of(ty: Type) -> Format {
+        if ty.is_half() { F16 } else { F32 }
+    }
+
+    /// One ULP relative to the magnitude, at most: twice the unit roundoff.
+    fn ulp_relative(&self) -> f64 {
+        2.0 * self.unit_roundoff
+    }
+
+    /// Whether `x` is a normal value of the format, or 0.
+    fn representable(&self, x: f64) -> bool {
+        x.is_finite() && (self.down)(x) == x && (x == 0.0 || x.abs() >= self.min_normal)
+    }
+
+    /// The exact range `[lo, hi]` (any reals, or NaN for "anything") as
+    /// the format's values that round it: outward to its grid, then with
+    /// 0 added where a subnormal may be flushed.
+    pub fn rounded(&self, lo: f64, hi: f64) -> Interval {
+        if lo.is_nan() || hi.is_nan() {
+            return Interval::ANY;
+        }
+        self.flushed(Interval {
+            lo: (self.down)(lo),
+            hi: (self.up)(hi),
+        })
+    }
+
+    /// Adds 0 where the interval holds a subnormal a GPU may flush.
+    pub fn flushed(&self, a: Interval) -> Interval {
+        if a.lo < self.min_normal && a.hi > -self.min_normal {
+            Interval {
+                lo: a.lo.min(0.0),
+                hi: a.hi.max(0.0),
+            }
+        } else {
+            a
+        }
+    }
+
+    /// Widens a range of exact results by `ulps` ULP of each end (bounded
+    /// as `ulps · 2u · |x|`, plus `ulps` subnormal ULPs), then rounds it.
+    ///
+    /// An exact 0 stays 0: the allowance there would be a subnormal, which
+    /// every implementation of `0 / y` (as `0 · rcp(y)` or a true divide)
+    /// returns as 0 (`docs/tolerances.md`, "assumptions").
+    fn with_ulps(&self, lo: f64, hi: f64, ulps: f64) -> Interval {
+        if lo == 0.0 && hi == 0.0 {
+            return Interval::point(0.0);
+        }
+        let widen = |x: f64| {
+            if x.is_finite() {
+                ulps * (self.ulp_relative() * x.abs() + self.ulp_subnormal)
+            } else {
+                0.0
+            }
+        };
+        self.rounded(nudge_down(lo - widen(lo)), nudge_up(hi + widen(hi)))
+    }
+}
 
 /// A closed interval of `f32` values, held in `f64`. `[-inf, inf]` also
 /// stands for "anything, NaN included".
@@ -124,46 +249,12 @@ impl Interval {
     /// the `f32` values that round it: outward to the `f32` grid, then with
     /// 0 added where a subnormal may be flushed.
     pub fn rounded(lo: f64, hi: f64) -> Interval {
-        if lo.is_nan() || hi.is_nan() {
-            return Interval::ANY;
-        }
-        Interval {
-            lo: down32(lo),
-            hi: up32(hi),
-        }
-        .flushed()
+        F32.rounded(lo, hi)
     }
 
-    /// Adds 0 where the interval holds a subnormal a GPU may flush.
+    /// Adds 0 where the interval holds a subnormal `f32` a GPU may flush.
     pub fn flushed(self) -> Interval {
-        if self.lo < MIN_NORMAL && self.hi > -MIN_NORMAL {
-            Interval {
-                lo: self.lo.min(0.0),
-                hi: self.hi.max(0.0),
-            }
-        } else {
-            self
-        }
-    }
-
-    /// Widens a range of exact results by `ulps` ULP of each end (bounded
-    /// as `ulps · 2⁻²³ · |x|`, plus `ulps` subnormal ULPs), then rounds it.
-    ///
-    /// An exact 0 stays 0: the allowance there would be a subnormal, which
-    /// every implementation of `0 / y` (as `0 · rcp(y)` or a true divide)
-    /// returns as 0 (`docs/tolerances.md`, "assumptions").
-    fn with_ulps(lo: f64, hi: f64, ulps: f64) -> Interval {
-        if lo == 0.0 && hi == 0.0 {
-            return Interval::point(0.0);
-        }
-        let widen = |x: f64| {
-            if x.is_finite() {
-                ulps * (ULP_RELATIVE * x.abs() + ULP_SUBNORMAL)
-            } else {
-                0.0
-            }
-        };
-        Interval::rounded(nudge_down(lo - widen(lo)), nudge_up(hi + widen(hi)))
+        F32.flushed(self)
     }
 }
 
@@ -214,6 +305,76 @@ pub fn up32(x: f64) -> f64 {
         f
     };
     f64::from(f)
+}
+
+/// `x` rounded toward −∞ (`up == false`) or +∞ onto the `f16` grid: 11
+/// significant bits, exponents down to −14 (subnormals below), and
+/// 65504 the largest finite value. Exact in `f64`: the scaling is by a
+/// power of two and the floor of an `f64` is exact.
+fn round16(x: f64, up: bool) -> f64 {
+    const MAX: f64 = 65504.0;
+    if x.is_nan() || x.is_infinite() {
+        return x;
+    }
+    if x > MAX {
+        return if up { f64::INFINITY } else { MAX };
+    }
+    if x < -MAX {
+        return if up { -MAX } else { f64::NEG_INFINITY };
+    }
+    if x == 0.0 {
+        return x;
+    }
+    // The exponent of |x| (x is a normal f64 here: |x| ≤ 65504 and not 0,
+    // or a subnormal f64, which lies on the f16 grid's lowest step anyway).
+    let exponent = (((x.to_bits() >> 52) & 0x7ff) as i32 - 1023).max(-14);
+    let step = 2f64.powi(exponent - 10);
+    let q = x / step;
+    let q = if up { q.ceil() } else { q.floor() };
+    q * step
+}
+
+/// The largest `f16` value at most `x`.
+pub fn down16(x: f64) -> f64 {
+    round16(x, false)
+}
+
+/// The smallest `f16` value at least `x`.
+pub fn up16(x: f64) -> f64 {
+    round16(x, true)
+}
+
+/// `x` rounded to the nearest `f16` value, ties to even (IEEE's default
+/// rounding, and what `OpFConvert` and an f16 literal do), as an `f64`;
+/// ±∞ from ±65520 (the midpoint between 65504 and 2¹⁶) on.
+///
+/// Exact: the two neighbours come from [`down16`] and [`up16`], and their
+/// distances to `x` are exact `f64` differences (Sterbenz). The `half`
+/// crate's `f16::from_f64` is not used for this: it rounds twice (through
+/// `f32`) and so misses ties in `f32` below f16's subnormal step
+/// (`tests/it/half.rs`, `f16_rounding_is_round_to_nearest_even`).
+pub fn nearest16(x: f64) -> f64 {
+    if x.is_nan() || x.is_infinite() {
+        return x;
+    }
+    if x.abs() >= 65520.0 {
+        return f64::INFINITY.copysign(x);
+    }
+    let (lo, hi) = (down16(x), up16(x));
+    if lo == hi {
+        return lo;
+    }
+    let (below, above) = (x - lo, hi - x);
+    if below != above {
+        return if below < above { lo } else { hi };
+    }
+    // A tie: the neighbour whose last significand bit is 0, an even
+    // multiple of the step between them.
+    if (lo / (hi - lo)).rem_euclid(2.0) == 0.0 {
+        lo
+    } else {
+        hi
+    }
 }
 
 /// A little below an `f64` result that may carry a rounding error of its own.
@@ -275,54 +436,12 @@ fn product_range(a: Interval, b: Interval) -> (f64, f64) {
     )
 }
 
-/// `a + b` on a GPU.
-pub fn add(a: Interval, b: Interval) -> Interval {
-    Interval::rounded(
-        sum_directed(&[a.lo, b.lo], false),
-        sum_directed(&[a.hi, b.hi], true),
-    )
-}
-
-/// `a - b` on a GPU.
-pub fn sub(a: Interval, b: Interval) -> Interval {
-    add(a, neg(b))
-}
-
 /// `-a` (exact).
 pub fn neg(a: Interval) -> Interval {
     Interval {
         lo: -a.hi,
         hi: -a.lo,
     }
-}
-
-/// `a * b` on a GPU (or its unrounded product, under contraction).
-pub fn mul(a: Interval, b: Interval) -> Interval {
-    let (lo, hi) = product_range(a, b);
-    Interval::rounded(lo, hi)
-}
-
-/// `a / b` on a GPU.
-///
-/// Inside [2⁻¹²⁶, 2¹²⁶] the divisor gets the specs' 2.5 ULP. Beyond 2¹²⁶
-/// the specs give no bound; we assume the quotient lies between 0 and the
-/// exact one widened by 2.5 ULP (an implementation may flush the tiny
-/// result, as `x · rcp(y)` does). A divisor that may be 0 allows anything.
-pub fn div(a: Interval, b: Interval) -> Interval {
-    if b.lo <= 0.0 && b.hi >= 0.0 {
-        return Interval::ANY;
-    }
-    let q = [a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi];
-    if q.iter().any(|x| x.is_nan()) {
-        return Interval::ANY;
-    }
-    let lo = q.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi = q.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let mut out = Interval::with_ulps(lo, hi, DIV_ULP);
-    if b.magnitude() > 2f64.powi(126) {
-        out = out.hull(Interval::point(0.0));
-    }
-    out
 }
 
 /// `max(a, b)` (exact).
@@ -361,237 +480,286 @@ fn square_range(a: Interval) -> (f64, f64) {
     (m.lo * m.lo, m.hi * m.hi)
 }
 
-/// `inverseSqrt(a)` on a GPU: 2 ULP; `inverseSqrt(0)` is +∞.
-pub fn inverse_sqrt(a: Interval) -> Interval {
-    if a.lo < 0.0 {
-        return Interval::ANY;
+impl Format {
+    /// `a + b` on a GPU.
+    pub fn add(&self, a: Interval, b: Interval) -> Interval {
+        self.rounded(
+            sum_directed(&[a.lo, b.lo], false),
+            sum_directed(&[a.hi, b.hi], true),
+        )
     }
-    let hi = if a.lo == 0.0 {
-        f64::INFINITY
-    } else {
-        1.0 / a.lo.sqrt()
-    };
-    Interval::with_ulps(1.0 / a.hi.sqrt(), hi, INVERSE_SQRT_ULP)
-}
 
-/// `sqrt(a)` on a GPU: inherited from `1 / inverseSqrt(a)`, so `sqrt(0)`
-/// may be 0 (`1 / ∞`).
-pub fn sqrt(a: Interval) -> Interval {
-    if a.lo == 0.0 && a.hi == 0.0 {
-        // 1 / inverseSqrt(0) = 1 / ∞ = 0.
-        return Interval::point(0.0);
+    /// `a - b` on a GPU.
+    pub fn sub(&self, a: Interval, b: Interval) -> Interval {
+        self.add(a, neg(b))
     }
-    let r = inverse_sqrt(a);
-    if r.is_any() {
-        return r;
-    }
-    let mut out = div(
-        Interval::point(1.0),
-        Interval {
-            lo: r.lo.max(f64::MIN_POSITIVE),
-            hi: r.hi,
-        },
-    );
-    if a.lo == 0.0 {
-        out = out.hull(Interval::point(0.0));
-    }
-    out
-}
 
-/// A dot product `Σ aᵢbᵢ` on a GPU, summed in any order and maybe fused:
-/// within γₖ Σ|aᵢbᵢ| of the exact sum (Higham's bound), where k counts the
-/// roundings a path through the sum can meet: one per addition, one per
-/// product that is not exact. Exact zero products drop out.
-///
-/// Each term is its exact product range and whether it is an exact `f32`
-/// value (both factors points, or one exactly 0).
-fn dot_of(terms: &[(f64, f64, bool)]) -> Interval {
-    if terms.iter().any(|t| t.0.is_nan() || t.1.is_nan()) {
-        return Interval::ANY;
+    /// `a * b` on a GPU (or its unrounded product, under contraction).
+    pub fn mul(&self, a: Interval, b: Interval) -> Interval {
+        let (lo, hi) = product_range(a, b);
+        self.rounded(lo, hi)
     }
-    let terms: Vec<(f64, f64, bool)> = terms
-        .iter()
-        .copied()
-        .filter(|&(lo, hi, _)| !(lo == 0.0 && hi == 0.0))
-        .collect();
-    if terms.is_empty() {
-        return Interval::point(0.0);
-    }
-    let lows: Vec<f64> = terms.iter().map(|t| t.0).collect();
-    let highs: Vec<f64> = terms.iter().map(|t| t.1).collect();
-    let (lo, hi) = (sum_directed(&lows, false), sum_directed(&highs, true));
-    let all_exact = terms.iter().all(|t| t.2);
-    if all_exact && exact_in_any_order(&lows) {
-        return Interval::point(lo);
-    }
-    let k = terms.len() - 1 + terms.iter().filter(|t| !t.2).count();
-    if k == 0 {
-        return Interval::rounded(lo, hi);
-    }
-    let k = k as f64;
-    let gamma = k * UNIT_ROUNDOFF / (1.0 - k * UNIT_ROUNDOFF);
-    let magnitude = sum_directed(
-        &terms
-            .iter()
-            .map(|t| t.0.abs().max(t.1.abs()))
-            .collect::<Vec<_>>(),
-        true,
-    );
-    // Each partial sum or unfused product may also be flushed.
-    let slack = gamma * magnitude + 2.0 * k * MIN_NORMAL;
-    Interval::rounded(nudge_down(lo - slack), nudge_up(hi + slack))
-}
 
-/// One term of a dot product: its exact range, and whether a GPU gets it
-/// exactly (a product of points that is a normal `f32`, or exactly 0).
-fn term(a: Interval, b: Interval, (lo, hi): (f64, f64)) -> (f64, f64, bool) {
-    let zero = |x: Interval| x.lo == 0.0 && x.hi == 0.0;
-    let representable =
-        |x: f64| x.is_finite() && f64::from(x as f32) == x && (x == 0.0 || x.abs() >= MIN_NORMAL);
-    let exact = zero(a) || zero(b) || (a.is_point() && b.is_point() && representable(lo));
-    (lo, hi, exact)
-}
-
-/// Whether every partial sum of these `f32` values, in any order, is an
-/// exact normal (or zero) `f32`: then any order gives the exact sum.
-fn exact_in_any_order(terms: &[f64]) -> bool {
-    let representable = |x: f64| f64::from(x as f32) == x && (x == 0.0 || x.abs() >= MIN_NORMAL);
-    if !terms.iter().all(|&t| representable(t)) {
-        return false;
-    }
-    (1u32..(1 << terms.len())).all(|mask| {
-        let chosen: Vec<f64> = (0..terms.len())
-            .filter(|i| mask & (1 << i) != 0)
-            .map(|i| terms[i])
-            .collect();
-        let (lo, hi) = (sum_directed(&chosen, false), sum_directed(&chosen, true));
-        lo == hi && representable(lo)
-    })
-}
-
-/// `dot(a, b)` on a GPU.
-pub fn dot(a: &[Interval], b: &[Interval]) -> Interval {
-    let terms: Vec<(f64, f64, bool)> = a
-        .iter()
-        .zip(b)
-        .map(|(&x, &y)| term(x, y, product_range(x, y)))
-        .collect();
-    dot_of(&terms)
-}
-
-/// `dot(a, a)` on a GPU: like [`dot`], but knowing each product is a square.
-fn dot_self(a: &[Interval]) -> Interval {
-    let terms: Vec<(f64, f64, bool)> = a.iter().map(|&x| term(x, x, square_range(x))).collect();
-    let d = dot_of(&terms);
-    // A sum of squares rounds to no less than 0.
-    Interval {
-        lo: d.lo.max(0.0),
-        hi: d.hi,
-    }
-}
-
-/// `length(a)` on a GPU: `sqrt(dot(a, a))`.
-pub fn length(a: &[Interval]) -> Interval {
-    sqrt(dot_self(a))
-}
-
-/// `normalize(a)` on a GPU: `a / length(a)`.
-///
-/// Whatever the GPU's value of `a`, each component of the result is at most
-/// 1 in magnitude but for the rounding of the length and the division, so
-/// the result is also clipped to that.
-pub fn normalize(a: &[Interval]) -> Vec<Interval> {
-    let len = length(a);
-    let may_be_zero = a.iter().all(|c| c.contains(0.0));
-    // |aᵢ / L| ≤ |a| / L ≤ (1 + 2.5 ULP) / (1 − ε_L), ε_L the length's
-    // relative error: γ₃/2 from the squares' sum, 2 + 2.5 ULP from sqrt.
-    let n = a.len() as f64;
-    let gamma = n * UNIT_ROUNDOFF / (1.0 - n * UNIT_ROUNDOFF);
-    let eps_len = gamma / 2.0 + (INVERSE_SQRT_ULP + DIV_ULP) * ULP_RELATIVE + 1e-12;
-    let limit = up32((1.0 + DIV_ULP * ULP_RELATIVE) / (1.0 - eps_len));
-    a.iter()
-        .map(|&c| {
-            let q = div(c, len);
-            if may_be_zero {
-                return Interval::ANY;
-            }
-            Interval {
-                lo: q.lo.max(-limit),
-                hi: q.hi.min(limit),
-            }
-        })
-        .collect()
-}
-
-/// `log2(a)` on a GPU: 3 ULP outside [0.5, 2], 2⁻²¹ absolute inside.
-pub fn log2(a: Interval) -> Interval {
-    if a.lo < 0.0 {
-        return Interval::ANY;
-    }
-    let lo = if a.lo == 0.0 {
-        f64::NEG_INFINITY
-    } else {
-        nudge_down(a.lo.log2())
-    };
-    let hi = if a.hi == 0.0 {
-        f64::NEG_INFINITY
-    } else {
-        nudge_up(a.hi.log2())
-    };
-    let mut allowance: f64 = 0.0;
-    if a.lo <= 2.0 && a.hi >= 0.5 {
-        allowance = LOG2_ABSOLUTE;
-    }
-    if a.lo < 0.5 || a.hi > 2.0 {
-        let m = lo.abs().max(hi.abs());
-        allowance = allowance.max(LOG2_ULP * (ULP_RELATIVE * m + ULP_SUBNORMAL));
-    }
-    if allowance.is_infinite() {
-        // log2(0) = −∞, and the ULP bound there says nothing more.
-        return Interval::rounded(
-            f64::NEG_INFINITY,
-            hi + LOG2_ULP * (ULP_RELATIVE * hi.abs() + ULP_SUBNORMAL),
-        );
-    }
-    Interval::rounded(lo - allowance, hi + allowance)
-}
-
-/// `exp2(a)` on a GPU: 3 + 2|x| ULP.
-///
-/// Two assumptions where the bound says nothing useful: the result is
-/// never negative, and a result the bound lets stray more than 2⁻¹²⁶
-/// from a value below 2⁻¹²⁶ stays within [0, 2⁻¹²⁶].
-pub fn exp2(a: Interval) -> Interval {
-    if a.lo.is_nan() || a.hi.is_nan() {
-        return Interval::ANY;
-    }
-    let ulps = |x: f64| EXP2_ULP + 2.0 * x.abs();
-    let bound = |x: f64, up: bool| {
-        let e = x.exp2();
-        let relative = ulps(x) * ULP_RELATIVE * e;
-        let absolute = (ulps(x) * ULP_SUBNORMAL).min(MIN_NORMAL);
-        if up {
-            nudge_up(e + relative + absolute)
-        } else {
-            nudge_down(e - relative - absolute)
+    /// `a / b` on a GPU.
+    ///
+    /// Inside [1/`div_range`, `div_range`] the divisor gets the specs' 2.5
+    /// ULP. Beyond it the specs give no bound; we assume the quotient lies
+    /// between 0 and the exact one widened by 2.5 ULP (an implementation
+    /// may flush the tiny result, as `x · rcp(y)` does). A divisor that may
+    /// be 0 allows anything; below the range it is subnormal, which may be
+    /// flushed, so it is one of those.
+    pub fn div(&self, a: Interval, b: Interval) -> Interval {
+        if b.lo <= 0.0 && b.hi >= 0.0 {
+            return Interval::ANY;
         }
-    };
-    let lo = if a.lo == f64::NEG_INFINITY {
-        0.0
-    } else {
-        bound(a.lo, false).max(0.0)
-    };
-    let hi = if a.hi == f64::NEG_INFINITY {
-        MIN_NORMAL
-    } else {
-        bound(a.hi, true)
-    };
-    Interval::rounded(lo, hi)
-}
+        let q = [a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi];
+        if q.iter().any(|x| x.is_nan()) {
+            return Interval::ANY;
+        }
+        let lo = q.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = q.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let mut out = self.with_ulps(lo, hi, self.div_ulp);
+        if b.magnitude() > self.div_range {
+            out = out.hull(Interval::point(0.0));
+        }
+        out
+    }
 
-/// `pow(a, b)` on a GPU: inherited from `exp2(b · log2(a))`.
-pub fn pow(a: Interval, b: Interval) -> Interval {
-    exp2(mul(b, log2(a)))
+    /// `inverseSqrt(a)` on a GPU: 2 ULP (f32), 1 ULP (f16); `inverseSqrt(0)` is +∞.
+    pub fn inverse_sqrt(&self, a: Interval) -> Interval {
+        if a.lo < 0.0 {
+            return Interval::ANY;
+        }
+        let hi = if a.lo == 0.0 {
+            f64::INFINITY
+        } else {
+            1.0 / a.lo.sqrt()
+        };
+        self.with_ulps(1.0 / a.hi.sqrt(), hi, self.inverse_sqrt_ulp)
+    }
+
+    /// `sqrt(a)` on a GPU: inherited from `1 / inverseSqrt(a)`, so `sqrt(0)`
+    /// may be 0 (`1 / ∞`).
+    pub fn sqrt(&self, a: Interval) -> Interval {
+        if a.lo == 0.0 && a.hi == 0.0 {
+            // 1 / inverseSqrt(0) = 1 / ∞ = 0.
+            return Interval::point(0.0);
+        }
+        let r = self.inverse_sqrt(a);
+        if r.is_any() {
+            return r;
+        }
+        let mut out = self.div(
+            Interval::point(1.0),
+            Interval {
+                lo: r.lo.max(f64::MIN_POSITIVE),
+                hi: r.hi,
+            },
+        );
+        if a.lo == 0.0 {
+            out = out.hull(Interval::point(0.0));
+        }
+        out
+    }
+
+    /// A dot product `Σ aᵢbᵢ` on a GPU, summed in any order and maybe fused:
+    /// within γₖ Σ|aᵢbᵢ| of the exact sum (Higham's bound), where k counts the
+    /// roundings a path through the sum can meet: one per addition, one per
+    /// product that is not exact. Exact zero products drop out.
+    ///
+    /// Each term is its exact product range and whether it is an exact
+    /// value of the format (both factors points, or one exactly 0).
+    fn dot_of(&self, terms: &[(f64, f64, bool)]) -> Interval {
+        if terms.iter().any(|t| t.0.is_nan() || t.1.is_nan()) {
+            return Interval::ANY;
+        }
+        let terms: Vec<(f64, f64, bool)> = terms
+            .iter()
+            .copied()
+            .filter(|&(lo, hi, _)| !(lo == 0.0 && hi == 0.0))
+            .collect();
+        if terms.is_empty() {
+            return Interval::point(0.0);
+        }
+        let lows: Vec<f64> = terms.iter().map(|t| t.0).collect();
+        let highs: Vec<f64> = terms.iter().map(|t| t.1).collect();
+        let (lo, hi) = (sum_directed(&lows, false), sum_directed(&highs, true));
+        let all_exact = terms.iter().all(|t| t.2);
+        if all_exact && self.exact_in_any_order(&lows) {
+            return Interval::point(lo);
+        }
+        let k = terms.len() - 1 + terms.iter().filter(|t| !t.2).count();
+        if k == 0 {
+            return self.rounded(lo, hi);
+        }
+        let k = k as f64;
+        let u = self.unit_roundoff;
+        let gamma = k * u / (1.0 - k * u);
+        let magnitude = sum_directed(
+            &terms
+                .iter()
+                .map(|t| t.0.abs().max(t.1.abs()))
+                .collect::<Vec<_>>(),
+            true,
+        );
+        // Each partial sum or unfused product may also be flushed.
+        let slack = gamma * magnitude + 2.0 * k * self.min_normal;
+        self.rounded(nudge_down(lo - slack), nudge_up(hi + slack))
+    }
+
+    /// One term of a dot product: its exact range, and whether a GPU gets it
+    /// exactly (a product of points that is a normal value, or exactly 0).
+    fn term(&self, a: Interval, b: Interval, (lo, hi): (f64, f64)) -> (f64, f64, bool) {
+        let zero = |x: Interval| x.lo == 0.0 && x.hi == 0.0;
+        let exact = zero(a) || zero(b) || (a.is_point() && b.is_point() && self.representable(lo));
+        (lo, hi, exact)
+    }
+
+    /// Whether every partial sum of these values, in any order, is an
+    /// exact normal (or zero) value: then any order gives the exact sum.
+    fn exact_in_any_order(&self, terms: &[f64]) -> bool {
+        if !terms.iter().all(|&t| self.representable(t)) {
+            return false;
+        }
+        (1u32..(1 << terms.len())).all(|mask| {
+            let chosen: Vec<f64> = (0..terms.len())
+                .filter(|i| mask & (1 << i) != 0)
+                .map(|i| terms[i])
+                .collect();
+            let (lo, hi) = (sum_directed(&chosen, false), sum_directed(&chosen, true));
+            lo == hi && self.representable(lo)
+        })
+    }
+
+    /// `dot(a, b)` on a GPU.
+    pub fn dot(&self, a: &[Interval], b: &[Interval]) -> Interval {
+        let terms: Vec<(f64, f64, bool)> = a
+            .iter()
+            .zip(b)
+            .map(|(&x, &y)| self.term(x, y, product_range(x, y)))
+            .collect();
+        self.dot_of(&terms)
+    }
+
+    /// `dot(a, a)` on a GPU: like [`Format::dot`], but knowing each product is a square.
+    fn dot_self(&self, a: &[Interval]) -> Interval {
+        let terms: Vec<(f64, f64, bool)> = a
+            .iter()
+            .map(|&x| self.term(x, x, square_range(x)))
+            .collect();
+        let d = self.dot_of(&terms);
+        // A sum of squares rounds to no less than 0.
+        Interval {
+            lo: d.lo.max(0.0),
+            hi: d.hi,
+        }
+    }
+
+    /// `length(a)` on a GPU: `sqrt(dot(a, a))`.
+    pub fn length(&self, a: &[Interval]) -> Interval {
+        self.sqrt(self.dot_self(a))
+    }
+
+    /// `normalize(a)` on a GPU: `a / length(a)`.
+    ///
+    /// Whatever the GPU's value of `a`, each component of the result is at most
+    /// 1 in magnitude but for the rounding of the length and the division, so
+    /// the result is also clipped to that.
+    pub fn normalize(&self, a: &[Interval]) -> Vec<Interval> {
+        let len = self.length(a);
+        let may_be_zero = a.iter().all(|c| c.contains(0.0));
+        // |aᵢ / L| ≤ |a| / L ≤ (1 + 2.5 ULP) / (1 − ε_L), ε_L the length's
+        // relative error: γ₃/2 from the squares' sum, inverseSqrt's and the
+        // divide's ULPs from sqrt.
+        let n = a.len() as f64;
+        let u = self.unit_roundoff;
+        let gamma = n * u / (1.0 - n * u);
+        let eps_len =
+            gamma / 2.0 + (self.inverse_sqrt_ulp + self.div_ulp) * self.ulp_relative() + 1e-12;
+        let limit = (self.up)((1.0 + self.div_ulp * self.ulp_relative()) / (1.0 - eps_len));
+        a.iter()
+            .map(|&c| {
+                let q = self.div(c, len);
+                if may_be_zero {
+                    return Interval::ANY;
+                }
+                Interval {
+                    lo: q.lo.max(-limit),
+                    hi: q.hi.min(limit),
+                }
+            })
+            .collect()
+    }
+
+    /// `log2(a)` on a GPU: 3 ULP outside [0.5, 2]; inside, 2⁻²¹ (f32) or
+    /// 2⁻⁷ (f16) absolute.
+    pub fn log2(&self, a: Interval) -> Interval {
+        if a.lo < 0.0 {
+            return Interval::ANY;
+        }
+        let lo = if a.lo == 0.0 {
+            f64::NEG_INFINITY
+        } else {
+            nudge_down(a.lo.log2())
+        };
+        let hi = if a.hi == 0.0 {
+            f64::NEG_INFINITY
+        } else {
+            nudge_up(a.hi.log2())
+        };
+        let ulp = |m: f64| self.log2_ulp * (self.ulp_relative() * m + self.ulp_subnormal);
+        let mut allowance: f64 = 0.0;
+        if a.lo <= 2.0 && a.hi >= 0.5 {
+            allowance = self.log2_absolute;
+        }
+        if a.lo < 0.5 || a.hi > 2.0 {
+            let m = lo.abs().max(hi.abs());
+            allowance = allowance.max(ulp(m));
+        }
+        if allowance.is_infinite() {
+            // log2(0) = −∞, and the ULP bound there says nothing more.
+            return self.rounded(f64::NEG_INFINITY, hi + ulp(hi.abs()));
+        }
+        self.rounded(lo - allowance, hi + allowance)
+    }
+
+    /// `exp2(a)` on a GPU: 3 + 2|x| ULP (f32), 1 + 2|x| ULP (f16).
+    ///
+    /// Two assumptions where the bound says nothing useful: the result is
+    /// never negative, and a result the bound lets stray more than the
+    /// smallest normal from a value below it stays within [0, smallest normal].
+    pub fn exp2(&self, a: Interval) -> Interval {
+        if a.lo.is_nan() || a.hi.is_nan() {
+            return Interval::ANY;
+        }
+        let ulps = |x: f64| self.exp2_ulp + 2.0 * x.abs();
+        let bound = |x: f64, up: bool| {
+            let e = x.exp2();
+            let relative = ulps(x) * self.ulp_relative() * e;
+            let absolute = (ulps(x) * self.ulp_subnormal).min(self.min_normal);
+            if up {
+                nudge_up(e + relative + absolute)
+            } else {
+                nudge_down(e - relative - absolute)
+            }
+        };
+        let lo = if a.lo == f64::NEG_INFINITY {
+            0.0
+        } else {
+            bound(a.lo, false).max(0.0)
+        };
+        let hi = if a.hi == f64::NEG_INFINITY {
+            self.min_normal
+        } else {
+            bound(a.hi, true)
+        };
+        self.rounded(lo, hi)
+    }
+
+    /// `pow(a, b)` on a GPU: inherited from `exp2(b · log2(a))`.
+    pub fn pow(&self, a: Interval, b: Interval) -> Interval {
+        self.exp2(self.mul(b, self.log2(a)))
+    }
 }
 
 /// A boolean a GPU may compute either way.
@@ -748,9 +916,14 @@ pub fn eval_all(
 pub fn apply(expr: &Expr, ty: Type, args: &[&Bound]) -> Bound {
     use Bound::{Bool, Float};
     let zero = Interval::point(0.0);
+    // The format the operation rounds to: its result's, or for a
+    // comparison (exact either way) its operands'.
+    let f = Format::of(ty);
     match *expr {
         Expr::Const(c) => match super::Value::<f32>::of_const(c) {
-            super::Value::Float(v, n) => Float(v.map(Interval::input), n),
+            super::Value::Float(v, n) => {
+                Float(v.map(|x| f.flushed(Interval::point(f64::from(x)))), n)
+            }
             super::Value::Bool(b) => Bool(if b { Truth::True } else { Truth::False }),
             super::Value::Mat(..) => unreachable!("no matrix constants"),
         },
@@ -768,6 +941,16 @@ pub fn apply(expr: &Expr, ty: Type, args: &[&Bound]) -> Bound {
             Float(out, k as u8)
         }
         Expr::Splat(_, n) => Float([args[0].float().0[0]; 4], n),
+        // Correctly rounded; f16 to f32 is exact, f32 to f16 rounds each
+        // end to the f16 grid (and may flush an f16 subnormal).
+        Expr::Convert(_, _) => {
+            let (v, n) = args[0].float();
+            let mut out = [zero; 4];
+            for i in 0..n {
+                out[i] = f.rounded(v[i].lo, v[i].hi);
+            }
+            Float(out, n as u8)
+        }
         Expr::Swizzle(_, ref pattern) => {
             let (v, _) = args[0].float();
             let mut out = [zero; 4];
@@ -782,11 +965,11 @@ pub fn apply(expr: &Expr, ty: Type, args: &[&Bound]) -> Bound {
             match op {
                 Unary::Neg => (0..n).for_each(|i| out[i] = neg(v[i])),
                 Unary::Abs => (0..n).for_each(|i| out[i] = abs(v[i])),
-                Unary::Sqrt => (0..n).for_each(|i| out[i] = sqrt(v[i])),
-                Unary::InverseSqrt => (0..n).for_each(|i| out[i] = inverse_sqrt(v[i])),
-                Unary::Exp2 => (0..n).for_each(|i| out[i] = exp2(v[i])),
-                Unary::Length => return Float([length(&v[..n]), zero, zero, zero], 1),
-                Unary::Normalize => out[..n].copy_from_slice(&normalize(&v[..n])),
+                Unary::Sqrt => (0..n).for_each(|i| out[i] = f.sqrt(v[i])),
+                Unary::InverseSqrt => (0..n).for_each(|i| out[i] = f.inverse_sqrt(v[i])),
+                Unary::Exp2 => (0..n).for_each(|i| out[i] = f.exp2(v[i])),
+                Unary::Length => return Float([f.length(&v[..n]), zero, zero, zero], 1),
+                Unary::Normalize => out[..n].copy_from_slice(&f.normalize(&v[..n])),
             }
             Float(out, n as u8)
         }
@@ -813,11 +996,12 @@ pub fn apply(expr: &Expr, ty: Type, args: &[&Bound]) -> Bound {
 fn binary(op: Binary, ty: Type, a: &Bound, b: &Bound) -> Bound {
     use Bound::{Bool, Float};
     let zero = Interval::point(0.0);
+    let f = Format::of(ty);
     if let (Bound::Mat(m, columns, rows), Float(v, _)) = (a, b) {
         let mut out = [zero; 4];
         for (r, o) in out.iter_mut().enumerate().take(*rows as usize) {
             let row: Vec<Interval> = (0..*columns as usize).map(|c| m[c][r]).collect();
-            *o = dot(&row, &v[..*columns as usize]);
+            *o = f.dot(&row, &v[..*columns as usize]);
         }
         return Float(out, *rows);
     }
@@ -833,20 +1017,20 @@ fn binary(op: Binary, ty: Type, a: &Bound, b: &Bound) -> Bound {
         Float(out, n as u8)
     };
     match op {
-        Binary::Add => zip(&add),
-        Binary::Sub => zip(&sub),
-        Binary::Mul => zip(&mul),
-        Binary::Div => zip(&div),
+        Binary::Add => zip(&|p, q| f.add(p, q)),
+        Binary::Sub => zip(&|p, q| f.sub(p, q)),
+        Binary::Mul => zip(&|p, q| f.mul(p, q)),
+        Binary::Div => zip(&|p, q| f.div(p, q)),
         Binary::Max => zip(&max),
         Binary::Min => zip(&min),
-        Binary::Pow => zip(&pow),
-        Binary::Dot => Float([dot(&x[..nx], &y[..ny]), zero, zero, zero], 1),
+        Binary::Pow => zip(&|p, q| f.pow(p, q)),
+        Binary::Dot => Float([f.dot(&x[..nx], &y[..ny]), zero, zero, zero], 1),
         Binary::Reflect => {
             // e1 − 2 dot(e2, e1) e2, op by op.
-            let k = mul(Interval::point(2.0), dot(&y[..ny], &x[..nx]));
+            let k = f.mul(Interval::point(2.0), f.dot(&y[..ny], &x[..nx]));
             let mut out = [zero; 4];
             for i in 0..nx {
-                out[i] = sub(x[i], mul(k, y[i]));
+                out[i] = f.sub(x[i], f.mul(k, y[i]));
             }
             Float(out, nx as u8)
         }
@@ -933,12 +1117,12 @@ mod tests {
 
     #[test]
     fn exact_operations_stay_points() {
-        assert_eq!(add(p(1.0), p(2.0)), p(3.0));
-        assert_eq!(mul(p(0.5), p(3.0)), p(1.5));
-        assert!(mul(p(0.1f32 as f64), p(3.0)).hi > mul(p(0.1f32 as f64), p(3.0)).lo);
+        assert_eq!(F32.add(p(1.0), p(2.0)), p(3.0));
+        assert_eq!(F32.mul(p(0.5), p(3.0)), p(1.5));
+        assert!(F32.mul(p(0.1f32 as f64), p(3.0)).hi > F32.mul(p(0.1f32 as f64), p(3.0)).lo);
         // Identity rows stay exact, in any order.
         assert_eq!(
-            dot(
+            F32.dot(
                 &[p(1.0), p(0.0), p(0.0), p(0.0)],
                 &[p(0.3f32 as f64), p(7.0), p(-2.0), p(1.0)]
             ),
@@ -951,7 +1135,7 @@ mod tests {
         let (a, b, c) = (0.1f32, 0.7f32, -0.07f32);
         let rounded = a * b + c;
         let fused = a.mul_add(b, c);
-        let bound = add(mul(p(a.into()), p(b.into())), p(c.into()));
+        let bound = F32.add(F32.mul(p(a.into()), p(b.into())), p(c.into()));
         assert!(
             bound.contains(rounded.into()) && bound.contains(fused.into()),
             "{bound:?}"
@@ -962,16 +1146,16 @@ mod tests {
     fn subnormals_may_flush() {
         let tiny = 1e-40f32;
         assert!(Interval::input(tiny).contains(0.0));
-        assert!(mul(p(1e-20), p(1e-20)).contains(0.0));
+        assert!(F32.mul(p(1e-20), p(1e-20)).contains(0.0));
     }
 
     #[test]
     fn division_allows_two_and_a_half_ulp() {
-        let q = div(p(1.0), p(3.0));
+        let q = F32.div(p(1.0), p(3.0));
         let exact = 1.0 / 3.0;
         assert!(q.contains(f64::from(f32_step(f32_step(1.0f32 / 3.0, true), true))));
         assert!(q.radius_about(exact) < 4.0 * ULP_RELATIVE * exact);
-        assert!(div(p(1.0), Interval { lo: -1.0, hi: 1.0 }).is_any());
+        assert!(F32.div(p(1.0), Interval { lo: -1.0, hi: 1.0 }).is_any());
     }
 
     #[test]
@@ -984,20 +1168,20 @@ mod tests {
             p(1e-31),
             p(0.0),
         ];
-        for c in normalize(&v) {
+        for c in F32.normalize(&v) {
             assert!(c.lo >= -1.000_01 && c.hi <= 1.000_01, "{c:?}");
         }
-        assert!(normalize(&[Interval { lo: 0.0, hi: 1e-30 }, p(0.0), p(0.0)])[0].is_any());
+        assert!(F32.normalize(&[Interval { lo: 0.0, hi: 1e-30 }, p(0.0), p(0.0)])[0].is_any());
     }
 
     #[test]
     fn pow_inherits_log2_absolute_error() {
         // log2(1) may be ±2⁻²¹, so pow(1, 128) may be 2^(±2⁻¹⁴).
-        let b = pow(p(1.0), p(128.0));
+        let b = F32.pow(p(1.0), p(128.0));
         assert!(b.contains(2f64.powf(2f64.powi(-14)) * 0.999_999_9));
         assert!(!b.contains(1.001));
         // pow(0, s) for s > 0 is 0 (log2(0) = −∞); never negative.
-        let z = pow(p(0.0), p(5.0));
+        let z = F32.pow(p(0.0), p(5.0));
         assert!(z.contains(0.0) && z.lo >= 0.0);
     }
 

@@ -8,6 +8,11 @@
 //!
 //! [`apply`] is the semantics of one operation; the builder's constant
 //! folder calls it too, so folding can never disagree with evaluation.
+//!
+//! An operation whose result is `f16` (the `Half` tier) rounds every step
+//! of it to `f16` in the `f32` run ([`Real::round_half`]): each product
+//! and partial sum of a `dot`, each step of `normalize`. The `f64` run
+//! does not round, and stays the exact model of the IR.
 
 pub mod bounds;
 mod value;
@@ -132,6 +137,8 @@ pub fn eval<R: Real>(program: &Program, env: &Env<R>) -> [R; 4] {
 /// [`Env`], and here they are a logic error.
 pub fn apply<R: Real>(expr: &Expr, ty: Type, args: &[&Value<R>]) -> Value<R> {
     use Value::{Bool, Float};
+    // Each step's rounding beyond `R`'s own: to f16 for an f16 result.
+    let q: fn(R) -> R = if ty.is_half() { R::round_half } else { |x| x };
     match *expr {
         Expr::Const(c) => Value::of_const(c),
         Expr::Input(_) | Expr::Builtin(_) | Expr::Uniform(_) | Expr::Varying(_) => {
@@ -151,6 +158,11 @@ pub fn apply<R: Real>(expr: &Expr, ty: Type, args: &[&Value<R>]) -> Value<R> {
             let (v, _) = args[0].float();
             Float([v[0]; 4], n)
         }
+        // f32 → f16 rounds (`q`); f16 → f32 is exact.
+        Expr::Convert(_, _) => {
+            let (v, n) = args[0].float();
+            Float(v.map(q), n as u8)
+        }
         Expr::Swizzle(_, ref pattern) => {
             let (v, _) = args[0].float();
             let mut out = [R::ZERO; 4];
@@ -164,20 +176,25 @@ pub fn apply<R: Real>(expr: &Expr, ty: Type, args: &[&Value<R>]) -> Value<R> {
             match op {
                 Unary::Neg => Float(v.map(|x| -x), n as u8),
                 Unary::Abs => Float(v.map(R::abs), n as u8),
-                Unary::Sqrt => Float(v.map(R::sqrt), n as u8),
-                Unary::InverseSqrt => Float(v.map(|x| R::ONE / R::sqrt(x)), n as u8),
-                Unary::Exp2 => Float(v.map(R::exp2), n as u8),
+                Unary::Sqrt => Float(v.map(|x| q(R::sqrt(x))), n as u8),
+                Unary::InverseSqrt => Float(v.map(|x| q(R::ONE / R::sqrt(x))), n as u8),
+                Unary::Exp2 => Float(v.map(|x| q(R::exp2(x))), n as u8),
                 Unary::Length => Float(
-                    [R::sqrt(dot(&v[..n], &v[..n])), R::ZERO, R::ZERO, R::ZERO],
+                    [
+                        q(R::sqrt(dot(&v[..n], &v[..n], q))),
+                        R::ZERO,
+                        R::ZERO,
+                        R::ZERO,
+                    ],
                     1,
                 ),
                 Unary::Normalize => {
-                    let len = R::sqrt(dot(&v[..n], &v[..n]));
-                    Float(v.map(|x| x / len), n as u8)
+                    let len = q(R::sqrt(dot(&v[..n], &v[..n], q)));
+                    Float(v.map(|x| q(x / len)), n as u8)
                 }
             }
         }
-        Expr::Binary(op, _, _) => binary(op, ty, args[0], args[1]),
+        Expr::Binary(op, _, _) => binary(op, ty, q, args[0], args[1]),
         Expr::Clamp(..) => {
             let (x, n) = args[0].float();
             let (lo, _) = args[1].float();
@@ -196,15 +213,16 @@ pub fn apply<R: Real>(expr: &Expr, ty: Type, args: &[&Value<R>]) -> Value<R> {
     }
 }
 
-fn dot<R: Real>(a: &[R], b: &[R]) -> R {
-    let mut sum = a[0] * b[0];
+/// `Σ aᵢbᵢ` left to right, each product and partial sum rounded by `q`.
+fn dot<R: Real>(a: &[R], b: &[R], q: fn(R) -> R) -> R {
+    let mut sum = q(a[0] * b[0]);
     for i in 1..a.len() {
-        sum = sum + a[i] * b[i];
+        sum = q(sum + q(a[i] * b[i]));
     }
     sum
 }
 
-fn binary<R: Real>(op: Binary, ty: Type, a: &Value<R>, b: &Value<R>) -> Value<R> {
+fn binary<R: Real>(op: Binary, ty: Type, q: fn(R) -> R, a: &Value<R>, b: &Value<R>) -> Value<R> {
     use Value::{Bool, Float};
     if let (Value::Mat(m, columns, rows), Float(v, _)) = (a, b) {
         debug_assert_eq!(op, Binary::Mul);
@@ -231,19 +249,19 @@ fn binary<R: Real>(op: Binary, ty: Type, a: &Value<R>, b: &Value<R>) -> Value<R>
         Float(out, n as u8)
     };
     match op {
-        Binary::Add => zip(&|p, q| p + q),
-        Binary::Sub => zip(&|p, q| p - q),
-        Binary::Mul => zip(&|p, q| p * q),
-        Binary::Div => zip(&|p, q| p / q),
-        Binary::Max => zip(&|p, q| p.max(q)),
-        Binary::Min => zip(&|p, q| p.min(q)),
-        Binary::Pow => zip(&|p, q| p.powf(q)),
-        Binary::Dot => Float([dot(&x[..nx], &y[..ny]), R::ZERO, R::ZERO, R::ZERO], 1),
+        Binary::Add => zip(&|s, t| q(s + t)),
+        Binary::Sub => zip(&|s, t| q(s - t)),
+        Binary::Mul => zip(&|s, t| q(s * t)),
+        Binary::Div => zip(&|s, t| q(s / t)),
+        Binary::Max => zip(&|s, t| s.max(t)),
+        Binary::Min => zip(&|s, t| s.min(t)),
+        Binary::Pow => zip(&|s, t| q(s.powf(t))),
+        Binary::Dot => Float([dot(&x[..nx], &y[..ny], q), R::ZERO, R::ZERO, R::ZERO], 1),
         Binary::Reflect => {
-            let k = R::TWO * dot(&y[..ny], &x[..nx]);
+            let k = q(R::TWO * dot(&y[..ny], &x[..nx], q));
             let mut out = [R::ZERO; 4];
             for i in 0..nx {
-                out[i] = x[i] - k * y[i];
+                out[i] = q(x[i] - q(k * y[i]));
             }
             Float(out, nx as u8)
         }

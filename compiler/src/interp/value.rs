@@ -6,7 +6,9 @@ use crate::ir::Const;
 ///
 /// Every operation rounds to `Self`, so `f32` reproduces a GPU's
 /// op-by-op rounding (up to the precision the WGSL and Vulkan specs allow
-/// each built-in).
+/// each built-in). An `f16` node of the `Half` tier rounds each result once
+/// more, with [`Real::round_half`]: to `f16` in the `f32` run, not at all
+/// in the `f64` run, which stays the exact model the reference is held to.
 pub trait Real:
     Copy
     + PartialOrd
@@ -25,6 +27,14 @@ pub trait Real:
     const TWO: Self;
     /// Rounds an f64 to this precision.
     fn of(x: f64) -> Self;
+    /// An `f16` constant's value: `x` rounded to `f16` directly (not
+    /// through `f32`) in the `f32` run, `x` itself in the `f64` run.
+    fn of_half(x: f64) -> Self;
+    /// The result of an `f16` operation: rounded to `f16` in the `f32` run,
+    /// unchanged in the `f64` run. An `f32` operation on `f16` operands
+    /// followed by this is the correctly rounded `f16` result for `+`, `−`,
+    /// `×`, `÷` and `sqrt` (24 ≥ 2·11 + 2 bits: double rounding is innocuous).
+    fn round_half(self) -> Self;
     /// Widens to f64 (exact).
     fn to_f64(self) -> f64;
     /// Square root, correctly rounded.
@@ -42,13 +52,19 @@ pub trait Real:
 }
 
 macro_rules! real {
-    ($t:ty) => {
+    ($t:ty, $of_half:expr, $round_half:expr) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
             const TWO: Self = 2.0;
             fn of(x: f64) -> Self {
                 x as $t
+            }
+            fn of_half(x: f64) -> Self {
+                $of_half(x)
+            }
+            fn round_half(self) -> Self {
+                $round_half(self)
             }
             fn to_f64(self) -> f64 {
                 self as f64
@@ -75,8 +91,12 @@ macro_rules! real {
     };
 }
 
-real!(f64);
-real!(f32);
+real!(f64, |x: f64| x, |x: f64| x);
+real!(
+    f32,
+    |x: f64| super::bounds::nearest16(x) as f32,
+    |x: f32| { half::f16::from_f32(x).to_f32() }
+);
 
 /// One evaluated node.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -109,7 +129,16 @@ impl<R: Real> Value<R> {
     /// A constant, rounded to `R`.
     pub fn of_const(c: Const) -> Self {
         match c {
-            Const::Float { value, n } => Value::Float(value.map(R::of), n),
+            Const::Float {
+                value,
+                n,
+                half: false,
+            } => Value::Float(value.map(R::of), n),
+            Const::Float {
+                value,
+                n,
+                half: true,
+            } => Value::Float(value.map(R::of_half), n),
             Const::Bool(b) => Value::Bool(b),
         }
     }
@@ -132,10 +161,14 @@ impl<R: Real> Value<R> {
         v
     }
 
-    /// Back to a constant, for the folder.
-    pub fn to_const(&self) -> Option<Const> {
+    /// Back to a constant of type `ty`'s precision, for the folder.
+    pub fn to_const(&self, ty: crate::ir::Type) -> Option<Const> {
         match *self {
-            Value::Float(v, n) => Some(Const::vector(v.map(R::to_f64), n)),
+            Value::Float(v, n) => Some(Const::float_of(
+                v.map(R::to_f64),
+                n,
+                ty.scalar().unwrap_or(crate::ir::Scalar::F32),
+            )),
             Value::Bool(b) => Some(Const::Bool(b)),
             Value::Mat(..) => None,
         }

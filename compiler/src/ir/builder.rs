@@ -25,6 +25,17 @@ use std::collections::HashMap;
 use super::{Binary, Const, Expr, Handle, Node, Program, Scalar, Stage, Type, Unary};
 use crate::interp::{self, Value};
 
+/// The largest finite `f16`.
+pub const F16_MAX: f64 = 65504.0;
+
+/// The float precision of a float type (`F32` for anything else).
+fn float_scalar(ty: Type) -> Scalar {
+    match ty.scalar() {
+        Some(Scalar::F16) => Scalar::F16,
+        _ => Scalar::F32,
+    }
+}
+
 /// Builds a [`Program`] node by node.
 #[derive(Debug)]
 pub struct Builder {
@@ -121,15 +132,16 @@ impl Builder {
             Expr::Varying(h) => t(h),
             Expr::Compose(parts) => {
                 let n: u8 = parts.iter().map(|h| t(h).width().unwrap_or(0)).sum();
-                Type::float(n)
+                Type::float_of(n, float_scalar(t(&parts[0])))
             }
-            Expr::Splat(_, n) => Type::float(*n),
-            Expr::Swizzle(_, pattern) => Type::float(pattern.len() as u8),
-            Expr::Unary(Unary::Length, _) => Type::F32,
+            Expr::Splat(h, n) => Type::float_of(*n, float_scalar(t(h))),
+            Expr::Swizzle(h, pattern) => Type::float_of(pattern.len() as u8, float_scalar(t(h))),
+            Expr::Convert(h, scalar) => t(h).with_scalar(*scalar),
+            Expr::Unary(Unary::Length, h) => Type::Scalar(float_scalar(t(h))),
             Expr::Unary(_, h) => t(h),
             Expr::Binary(op, a, b) => match op {
                 _ if op.is_comparison() => Type::BOOL,
-                Binary::Dot => Type::F32,
+                Binary::Dot => Type::Scalar(float_scalar(t(a))),
                 Binary::Mul => match (t(a), t(b)) {
                     (Type::Matrix { rows, .. }, _) => Type::float(rows),
                     (ta, tb) => {
@@ -165,6 +177,7 @@ impl Builder {
         let is = |b: &Self, h: Handle, x: f64| b.as_const(h).is_some_and(|c| c.is_all(x));
         match *expr {
             Expr::Varying(h) if self.stages[h.index()] == Stage::Any => return Some(h),
+            Expr::Convert(h, scalar) if self.ty(h).scalar() == Some(scalar) => return Some(h),
             Expr::Binary(op, a, b) => {
                 let result = self.infer(expr);
                 let same = |h: Handle| self.ty(h) == result;
@@ -176,7 +189,8 @@ impl Builder {
                     Binary::Mul if is(self, a, 1.0) && same(b) => return Some(b),
                     Binary::Mul if (is(self, a, 0.0) || is(self, b, 0.0)) && result.is_float() => {
                         let n = result.width().unwrap_or(1);
-                        return Some(self.intern(Expr::Const(Const::vector([0.0; 4], n))));
+                        let zero = Const::float_of([0.0; 4], n, float_scalar(result));
+                        return Some(self.intern(Expr::Const(zero)));
                     }
                     Binary::Div if is(self, b, 1.0) && same(a) => return Some(a),
                     Binary::Pow if is(self, b, 1.0) => return Some(a),
@@ -225,14 +239,12 @@ impl Builder {
             .map(|&h| Value::of_const(self.as_const(h).expect("all constant")))
             .collect();
         let refs: Vec<&Value<f64>> = args.iter().collect();
-        let c = interp::apply(expr, ty, &refs).to_const()?;
+        let c = interp::apply(expr, ty, &refs).to_const(ty)?;
         // A fold that would leave the finite world is left for the GPU to
         // compute, which keeps NaN and infinity out of emitted literals.
-        if let Const::Float { value, .. } = c {
-            if value
-                .iter()
-                .any(|x| !x.is_finite() || x.abs() > f32::MAX as f64)
-            {
+        if let Const::Float { value, half, .. } = c {
+            let max = if half { F16_MAX } else { f32::MAX as f64 };
+            if value.iter().any(|x| !x.is_finite() || x.abs() > max) {
                 return None;
             }
         }
@@ -241,7 +253,7 @@ impl Builder {
 
     /// `dot(v, ±e_i)` → `±v[i]`: exact, since the other products are `0`.
     fn dot_with_axis(&mut self, v: Handle, axis: Handle) -> Option<Handle> {
-        let Const::Float { value, n } = self.as_const(axis)? else {
+        let Const::Float { value, n, .. } = self.as_const(axis)? else {
             return None;
         };
         let value = &value[..n as usize];
@@ -300,6 +312,21 @@ impl Builder {
     /// A float scalar constant.
     pub fn scalar(&mut self, x: f64) -> Handle {
         self.push(Expr::Const(Const::scalar(x)))
+    }
+
+    /// A float scalar constant of the same precision as `like`.
+    pub fn scalar_like(&mut self, x: f64, like: Handle) -> Handle {
+        let scalar = float_scalar(self.ty(like));
+        self.push(Expr::Const(Const::float_of([x, 0.0, 0.0, 0.0], 1, scalar)))
+    }
+
+    /// `x` converted to `scalar` precision: itself when it already is,
+    /// with folding on or off, so that a tier without `f16` gets no node.
+    pub fn convert(&mut self, x: Handle, scalar: Scalar) -> Handle {
+        if self.ty(x).scalar() == Some(scalar) {
+            return x;
+        }
+        self.push(Expr::Convert(x, scalar))
     }
 
     /// A `vec3` constant.
@@ -364,8 +391,9 @@ impl Builder {
     /// `clamp(x, lo, hi)` with scalar bounds splatted to `x`'s width.
     pub fn clamp(&mut self, x: Handle, lo: f64, hi: f64) -> Handle {
         let n = self.ty(x).width().unwrap_or(1);
-        let lo = self.push(Expr::Const(Const::vector([lo; 4], n)));
-        let hi = self.push(Expr::Const(Const::vector([hi; 4], n)));
+        let scalar = float_scalar(self.ty(x));
+        let lo = self.push(Expr::Const(Const::float_of([lo; 4], n, scalar)));
+        let hi = self.push(Expr::Const(Const::float_of([hi; 4], n, scalar)));
         self.push(Expr::Clamp(x, lo, hi))
     }
 
@@ -375,7 +403,7 @@ impl Builder {
             if let Expr::Compose(ref parts) = self.nodes[x.index()].expr {
                 if parts
                     .iter()
-                    .all(|&p| self.ty(p) == Type::Scalar(Scalar::F32))
+                    .all(|&p| matches!(self.ty(p), Type::Scalar(Scalar::F32 | Scalar::F16)))
                 {
                     return parts[pattern[0] as usize];
                 }

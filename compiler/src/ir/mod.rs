@@ -47,11 +47,15 @@ impl fmt::Display for Handle {
 
 /// The scalar kinds a value can have.
 ///
-/// `F32` is the only float today; the accuracy tiers add `F16` beside it.
+/// `F32` is the float of every tier; the `Half` tier computes its
+/// lighting in `F16` (`docs/accuracy.md`), reached through [`Expr::Convert`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Scalar {
     /// IEEE binary32.
     F32,
+    /// IEEE binary16: 11 significant bits, largest finite 65504, smallest
+    /// normal 2⁻¹⁴.
+    F16,
     /// A boolean, from comparisons and `front_facing`.
     Bool,
 }
@@ -109,20 +113,39 @@ impl Type {
         }
     }
 
-    /// Whether this is a float scalar or vector.
+    /// Whether this is a float scalar or vector, of either precision.
     pub fn is_float(self) -> bool {
         matches!(
             self,
-            Type::Scalar(Scalar::F32) | Type::Vector(_, Scalar::F32)
+            Type::Scalar(Scalar::F32 | Scalar::F16) | Type::Vector(_, Scalar::F32 | Scalar::F16)
         )
     }
 
-    /// A float scalar (`n == 1`) or vector of `n` components.
+    /// Whether this is an `f16` scalar or vector.
+    pub fn is_half(self) -> bool {
+        self.scalar() == Some(Scalar::F16)
+    }
+
+    /// An `f32` scalar (`n == 1`) or vector of `n` components.
     pub fn float(n: u8) -> Type {
+        Type::float_of(n, Scalar::F32)
+    }
+
+    /// A float scalar (`n == 1`) or vector of `n` components of `scalar`.
+    pub fn float_of(n: u8, scalar: Scalar) -> Type {
         if n == 1 {
-            Type::F32
+            Type::Scalar(scalar)
         } else {
-            Type::Vector(n, Scalar::F32)
+            Type::Vector(n, scalar)
+        }
+    }
+
+    /// The same shape with another scalar (matrices stay `f32`).
+    pub fn with_scalar(self, scalar: Scalar) -> Type {
+        match self {
+            Type::Scalar(_) => Type::Scalar(scalar),
+            Type::Vector(n, _) => Type::Vector(n, scalar),
+            m @ Type::Matrix { .. } => m,
         }
     }
 }
@@ -131,6 +154,7 @@ impl fmt::Display for Type {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let scalar = |s: Scalar| match s {
             Scalar::F32 => "f32",
+            Scalar::F16 => "f16",
             Scalar::Bool => "bool",
         };
         match *self {
@@ -154,6 +178,8 @@ pub enum Const {
         value: [f64; 4],
         /// How many components are used.
         n: u8,
+        /// Whether it is an `f16` constant (else `f32`).
+        half: bool,
     },
     /// A boolean.
     Bool(bool),
@@ -162,23 +188,31 @@ pub enum Const {
 impl Const {
     /// A float scalar.
     pub fn scalar(x: f64) -> Const {
-        Const::Float {
-            value: [x, 0.0, 0.0, 0.0],
-            n: 1,
-        }
+        Const::vector([x, 0.0, 0.0, 0.0], 1)
     }
 
-    /// A float vector of the first `n` components of `value`.
+    /// An `f32` vector of the first `n` components of `value`.
     pub fn vector(value: [f64; 4], n: u8) -> Const {
+        Const::float_of(value, n, Scalar::F32)
+    }
+
+    /// A float vector (or scalar, `n == 1`) of `scalar`, F32 or F16.
+    pub fn float_of(value: [f64; 4], n: u8, scalar: Scalar) -> Const {
         let mut v = [0.0; 4];
         v[..n as usize].copy_from_slice(&value[..n as usize]);
-        Const::Float { value: v, n }
+        Const::Float {
+            value: v,
+            n,
+            half: scalar == Scalar::F16,
+        }
     }
 
     /// The constant's type.
     pub fn ty(&self) -> Type {
         match *self {
-            Const::Float { n, .. } => Type::float(n),
+            Const::Float { n, half, .. } => {
+                Type::float_of(n, if half { Scalar::F16 } else { Scalar::F32 })
+            }
             Const::Bool(_) => Type::BOOL,
         }
     }
@@ -186,7 +220,7 @@ impl Const {
     /// Whether every component equals `x`.
     pub fn is_all(&self, x: f64) -> bool {
         match *self {
-            Const::Float { value, n } => value[..n as usize].iter().all(|&c| c == x),
+            Const::Float { value, n, .. } => value[..n as usize].iter().all(|&c| c == x),
             Const::Bool(_) => false,
         }
     }
@@ -194,8 +228,9 @@ impl Const {
     fn key(&self) -> ([u64; 4], u8) {
         match *self {
             // Normalise -0.0 apart from 0.0 by bits: they print differently
-            // and must not be merged.
-            Const::Float { value, n } => (value.map(f64::to_bits), n),
+            // and must not be merged. An f16 constant is kept apart from the
+            // f32 one of the same value.
+            Const::Float { value, n, half } => (value.map(f64::to_bits), n | (u8::from(half) << 4)),
             Const::Bool(b) => ([b as u64, 0, 0, 0], 0),
         }
     }
@@ -358,6 +393,9 @@ pub enum Expr {
     Splat(Handle, u8),
     /// Selected components of a vector, e.g. `.xyz` is `[0, 1, 2]`.
     Swizzle(Handle, Vec<u8>),
+    /// A float value converted to another float precision (`f32` ↔ `f16`),
+    /// correctly rounded; the `Half` tier's boundary.
+    Convert(Handle, Scalar),
     /// A one-operand operation.
     Unary(Unary, Handle),
     /// A two-operand operation.
@@ -380,7 +418,11 @@ impl Expr {
     pub fn operands(&self) -> Vec<Handle> {
         match *self {
             Expr::Const(_) | Expr::Input(_) | Expr::Builtin(_) | Expr::Uniform(_) => vec![],
-            Expr::Varying(h) | Expr::Splat(h, _) | Expr::Swizzle(h, _) | Expr::Unary(_, h) => {
+            Expr::Varying(h)
+            | Expr::Splat(h, _)
+            | Expr::Swizzle(h, _)
+            | Expr::Convert(h, _)
+            | Expr::Unary(_, h) => {
                 vec![h]
             }
             Expr::Compose(ref parts) => parts.clone(),
@@ -526,9 +568,11 @@ impl Expr {
     pub fn remap(&mut self, mut f: impl FnMut(Handle) -> Handle) {
         match self {
             Expr::Const(_) | Expr::Input(_) | Expr::Builtin(_) | Expr::Uniform(_) => {}
-            Expr::Varying(h) | Expr::Splat(h, _) | Expr::Swizzle(h, _) | Expr::Unary(_, h) => {
-                *h = f(*h)
-            }
+            Expr::Varying(h)
+            | Expr::Splat(h, _)
+            | Expr::Swizzle(h, _)
+            | Expr::Convert(h, _)
+            | Expr::Unary(_, h) => *h = f(*h),
             Expr::Compose(parts) => parts.iter_mut().for_each(|h| *h = f(*h)),
             Expr::Binary(_, a, b) => {
                 *a = f(*a);

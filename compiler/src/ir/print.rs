@@ -18,8 +18,8 @@ impl fmt::Display for Const {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             Const::Bool(b) => write!(f, "{b}"),
-            Const::Float { value, n: 1 } => write!(f, "{:?}", value[0]),
-            Const::Float { value, n } => {
+            Const::Float { value, n: 1, .. } => write!(f, "{:?}", value[0]),
+            Const::Float { value, n, .. } => {
                 f.write_char('(')?;
                 for (i, x) in value[..n as usize].iter().enumerate() {
                     if i > 0 {
@@ -47,6 +47,7 @@ fn op_name(expr: &Expr) -> String {
         Expr::Varying(_) => "varying".into(),
         Expr::Compose(_) => "compose".into(),
         Expr::Splat(_, n) => format!("splat{n}"),
+        Expr::Convert(_, scalar) => format!("convert.{}", super::Type::Scalar(*scalar)),
         Expr::Swizzle(_, pattern) => {
             let names: String = pattern
                 .iter()

@@ -8,7 +8,10 @@
 //! 3. it does not combine a vertex-stage value with a fragment-stage one
 //!    except through a [`Expr::Varying`], and a varying's operand is not a
 //!    fragment value;
-//! 4. constants are finite and representable in f32;
+//! 4. constants are finite and representable in f32 (in f16, for `f16`
+//!    constants: at most 65504 in magnitude);
+//! 5. operands of one operation share one float precision; only
+//!    [`Expr::Convert`] changes it, and matrices are `f32`;
 //!
 //! and that `position` is a vertex-stage (or constant) `vec4<f32>` and
 //! `color` a `vec4<f32>`.
@@ -51,12 +54,14 @@ impl Program {
             }
             let expected = match &node.expr {
                 Expr::Const(c) => {
-                    if let Const::Float { value, .. } = c {
-                        if value
-                            .iter()
-                            .any(|x| !x.is_finite() || x.abs() > f32::MAX as f64)
-                        {
-                            return fail(format!("constant {c} is not a finite f32"));
+                    if let Const::Float { value, half, .. } = c {
+                        let (max, name) = if *half {
+                            (super::builder::F16_MAX, "f16")
+                        } else {
+                            (f32::MAX as f64, "f32")
+                        };
+                        if value.iter().any(|x| !x.is_finite() || x.abs() > max) {
+                            return fail(format!("constant {c} is not a finite {name}"));
                         }
                     }
                     c.ty()
@@ -89,17 +94,27 @@ impl Program {
                     if parts.iter().any(|p| !t(p).is_float()) {
                         return fail("compose of a non-float".into());
                     }
+                    let scalar = t(&parts[0]).scalar();
+                    if parts.iter().any(|p| t(p).scalar() != scalar) {
+                        return fail("compose of mixed precisions".into());
+                    }
                     let n: u8 = parts.iter().map(|p| t(p).width().unwrap_or(0)).sum();
                     if !(2..=4).contains(&n) {
                         return fail(format!("compose of {n} components"));
                     }
-                    Type::float(n)
+                    Type::float_of(n, scalar.unwrap_or(Scalar::F32))
                 }
                 Expr::Splat(h, n) => {
-                    if t(h) != Type::F32 || !(2..=4).contains(n) {
-                        return fail("splat needs an f32 and a width of 2 to 4".into());
+                    if !t(h).is_float() || t(h).width() != Some(1) || !(2..=4).contains(n) {
+                        return fail("splat needs a float scalar and a width of 2 to 4".into());
                     }
-                    Type::float(*n)
+                    Type::float_of(*n, t(h).scalar().unwrap_or(Scalar::F32))
+                }
+                Expr::Convert(h, scalar) => {
+                    if !t(h).is_float() || !matches!(scalar, Scalar::F32 | Scalar::F16) {
+                        return fail("convert needs a float and a float precision".into());
+                    }
+                    t(h).with_scalar(*scalar)
                 }
                 Expr::Swizzle(h, pattern) => {
                     let width = t(h).width().unwrap_or(0);
@@ -109,7 +124,7 @@ impl Program {
                     if pattern.iter().any(|&p| p >= width) {
                         return fail("swizzle component out of range".into());
                     }
-                    Type::float(pattern.len() as u8)
+                    Type::float_of(pattern.len() as u8, t(h).scalar().unwrap_or(Scalar::F32))
                 }
                 Expr::Unary(op, h) => {
                     let ty = t(h);
@@ -117,7 +132,9 @@ impl Program {
                         return fail("unary operation on a non-float".into());
                     }
                     match op {
-                        Unary::Length if ty.width() > Some(1) => Type::F32,
+                        Unary::Length if ty.width() > Some(1) => {
+                            Type::Scalar(ty.scalar().unwrap_or(Scalar::F32))
+                        }
                         Unary::Normalize | Unary::Length if ty.width() == Some(1) => {
                             return fail("normalize and length need a vector".into());
                         }
@@ -173,7 +190,8 @@ impl Program {
 }
 
 fn binary_type(op: Binary, a: Type, b: Type) -> Option<Type> {
-    let float = a.is_float() && b.is_float();
+    // Both floats of one precision.
+    let float = a.is_float() && b.is_float() && a.scalar() == b.scalar();
     match op {
         Binary::Add | Binary::Sub | Binary::Max | Binary::Min | Binary::Pow => {
             (float && a == b).then_some(a)
@@ -188,12 +206,13 @@ fn binary_type(op: Binary, a: Type, b: Type) -> Option<Type> {
             _ => None,
         },
         Binary::Div => (float && (a == b || b.width() == Some(1))).then_some(a),
-        Binary::Dot => (float && a == b && a.width() > Some(1)).then_some(Type::F32),
+        Binary::Dot => (float && a == b && a.width() > Some(1))
+            .then(|| Type::Scalar(a.scalar().unwrap_or(Scalar::F32))),
         Binary::Reflect => (float && a == b && a.width() > Some(1)).then_some(a),
         Binary::Less
         | Binary::LessEqual
         | Binary::Greater
         | Binary::GreaterEqual
-        | Binary::Equal => (a == Type::F32 && b == Type::F32).then_some(Type::BOOL),
+        | Binary::Equal => (float && a == b && a.width() == Some(1)).then_some(Type::BOOL),
     }
 }

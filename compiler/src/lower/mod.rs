@@ -10,6 +10,13 @@
 //! them.
 //!
 //! The shader ABI (documented in `docs/abi.md`) is fixed here: see [`abi`].
+//!
+//! A program with `f16` nodes (the `Half` tier) gets naga's `f16` types,
+//! literals and `As` conversions, and is validated with
+//! `Capabilities::SHADER_FLOAT16`; the WGSL writer then adds `enable f16;`
+//! and the SPIR-V writer the `Float16` capability. The ABI stays `f32`:
+//! uniforms, attributes and varyings never hold `f16`. A program without
+//! `f16` nodes is lowered exactly as before the tier existed.
 
 pub mod abi;
 
@@ -40,16 +47,23 @@ pub struct Lowered {
     pub info: naga::valid::ModuleInfo,
     /// The uniform block's layout.
     pub layout: abi::UniformLayout,
+    /// Whether the module computes in `f16` (the `Half` tier), which GLSL
+    /// output cannot express.
+    pub half: bool,
 }
 
 /// Lowers a verified program and validates the result with naga.
 pub fn lower(program: &Program) -> Result<Lowered, LowerError> {
     program.verify()?;
-    let module = build_module(program);
-    let mut validator = naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::empty(),
-    );
+    let half = program.nodes.iter().any(|node| node.ty.is_half());
+    let module = build_module(program, half);
+    let capabilities = if half {
+        naga::valid::Capabilities::SHADER_FLOAT16
+    } else {
+        naga::valid::Capabilities::empty()
+    };
+    let mut validator =
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), capabilities);
     let info = validator
         .validate(&module)
         .map_err(|e| LowerError::Validation(format!("{:?}", e.into_inner())))?;
@@ -58,6 +72,7 @@ pub fn lower(program: &Program) -> Result<Lowered, LowerError> {
         module,
         info,
         layout,
+        half,
     })
 }
 
@@ -67,10 +82,13 @@ struct Types {
     vectors: [Handle<naga::Type>; 3],
     mat3: Handle<naga::Type>,
     mat4: Handle<naga::Type>,
+    /// `f16` and its vectors, in a module that uses them (and only then,
+    /// so that other modules stay as they were).
+    half: Option<(Handle<naga::Type>, [Handle<naga::Type>; 3])>,
 }
 
 impl Types {
-    fn new(module: &mut Module) -> Types {
+    fn new(module: &mut Module, half: bool) -> Types {
         let mut add = |inner: TypeInner| {
             module
                 .types
@@ -93,13 +111,32 @@ impl Types {
             ],
             mat3: add(mat(VectorSize::Tri)),
             mat4: add(mat(VectorSize::Quad)),
+            half: half.then(|| {
+                let scalar = naga::Scalar::F16;
+                let vec = |n| TypeInner::Vector { size: n, scalar };
+                (
+                    add(TypeInner::Scalar(scalar)),
+                    [
+                        add(vec(VectorSize::Bi)),
+                        add(vec(VectorSize::Tri)),
+                        add(vec(VectorSize::Quad)),
+                    ],
+                )
+            }),
         }
+    }
+
+    fn half(&self) -> (Handle<naga::Type>, [Handle<naga::Type>; 3]) {
+        self.half
+            .expect("f16 types are added to modules with f16 nodes")
     }
 
     fn of(&self, ty: ir::Type) -> Handle<naga::Type> {
         match ty {
             ir::Type::Scalar(ir::Scalar::F32) => self.f32,
+            ir::Type::Scalar(ir::Scalar::F16) => self.half().0,
             ir::Type::Scalar(ir::Scalar::Bool) => self.bool,
+            ir::Type::Vector(n, ir::Scalar::F16) => self.half().1[n as usize - 2],
             ir::Type::Vector(n, _) => self.vectors[n as usize - 2],
             ir::Type::Matrix { columns: 3, .. } => self.mat3,
             ir::Type::Matrix { .. } => self.mat4,
@@ -115,9 +152,9 @@ fn vector_size(n: usize) -> VectorSize {
     }
 }
 
-fn build_module(program: &Program) -> Module {
+fn build_module(program: &Program, half: bool) -> Module {
     let mut module = Module::default();
-    let types = Types::new(&mut module);
+    let types = Types::new(&mut module, half);
     let layout = abi::uniform_layout(&program.params);
     let transforms = abi::add_uniforms(&mut module, &layout, |ty| types.of(ty));
     let stages = program.stages();
@@ -338,18 +375,28 @@ impl<'a> FunctionLowerer<'a> {
     }
 
     fn literal(&mut self, c: Const) -> Handle<Expression> {
+        // An f16 literal is the f64 value rounded to f16 directly (not
+        // through f32), as the interpreter's `Real::of_half` rounds it;
+        // the conversion of that f16 value to `half::f16` is then exact.
+        let float = |x: f64, half: bool| {
+            if half {
+                Literal::F16(half::f16::from_f64(crate::interp::bounds::nearest16(x)))
+            } else {
+                Literal::F32(x as f32)
+            }
+        };
         match c {
             Const::Bool(b) => self.pre_emitted(Expression::Literal(Literal::Bool(b))),
-            Const::Float { value, n: 1 } => {
-                self.pre_emitted(Expression::Literal(Literal::F32(value[0] as f32)))
-            }
-            Const::Float { value, n } => {
+            Const::Float {
+                value, n: 1, half, ..
+            } => self.pre_emitted(Expression::Literal(float(value[0], half))),
+            Const::Float { value, n, half } => {
                 let first = value[0];
                 if value[..n as usize]
                     .iter()
                     .all(|x| x.to_bits() == first.to_bits())
                 {
-                    let scalar = self.pre_emitted(Expression::Literal(Literal::F32(first as f32)));
+                    let scalar = self.pre_emitted(Expression::Literal(float(first, half)));
                     return self.emitted(Expression::Splat {
                         size: vector_size(n as usize),
                         value: scalar,
@@ -357,9 +404,9 @@ impl<'a> FunctionLowerer<'a> {
                 }
                 let components: Vec<_> = value[..n as usize]
                     .iter()
-                    .map(|&x| self.pre_emitted(Expression::Literal(Literal::F32(x as f32))))
+                    .map(|&x| self.pre_emitted(Expression::Literal(float(x, half))))
                     .collect();
-                let ty = self.types.vectors[n as usize - 2];
+                let ty = self.types.of(c.ty());
                 self.emitted(Expression::Compose { ty, components })
             }
         }
@@ -402,6 +449,18 @@ impl<'a> FunctionLowerer<'a> {
                 self.emitted(Expression::Splat {
                     size: vector_size(n as usize),
                     value,
+                })
+            }
+            Expr::Convert(x, scalar) => {
+                let expr = v(x);
+                let width = match scalar {
+                    ir::Scalar::F16 => 2,
+                    _ => 4,
+                };
+                self.emitted(Expression::As {
+                    expr,
+                    kind: naga::ScalarKind::Float,
+                    convert: Some(width),
                 })
             }
             Expr::Swizzle(x, ref pattern) => {

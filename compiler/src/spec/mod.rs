@@ -58,6 +58,25 @@ pub enum Accuracy {
     /// approximation of the powers, and no renormalisation of the
     /// interpolated normal.
     Fast,
+    /// `Exact`'s operations with the per-light lighting arithmetic (the
+    /// dot products of unit vectors, the half vector, the powers) in
+    /// `f16`, for adapters with `SHADER_F16`; transforms, distances,
+    /// attenuation and colours stay `f32`. WGSL and SPIR-V only.
+    Half,
+}
+
+impl Accuracy {
+    /// Every tier, in the order the docs list them.
+    pub const ALL: [Accuracy; 3] = [Accuracy::Exact, Accuracy::Fast, Accuracy::Half];
+
+    /// The tier's name as the spec writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Accuracy::Exact => "Exact",
+            Accuracy::Fast => "Fast",
+            Accuracy::Half => "Half",
+        }
+    }
 }
 
 /// A material: GL's `glMaterialfv` state for one face.

@@ -13,7 +13,7 @@ pub struct RawScene {
     pub shading: Option<super::Shading>,
     /// `BlinnPhong`, `Phong` or `Lambert`.
     pub model: Option<super::Model>,
-    /// `Exact` or `Fast`.
+    /// `Exact`, `Fast` or `Half`.
     pub accuracy: Option<super::Accuracy>,
     /// `GL_LIGHT_MODEL_LOCAL_VIEWER`.
     pub local_viewer: Option<bool>,

@@ -117,7 +117,7 @@ impl Shape {
             Shape::Light => "a light `(position: ..., diffuse: ..., ...)`".into(),
             Shape::Shading => "`PerVertex` or `PerFragment`".into(),
             Shape::Model => "`BlinnPhong`, `Phong`, `Lambert` or `NormalizedBlinnPhong`".into(),
-            Shape::Accuracy => "`Exact` or `Fast`".into(),
+            Shape::Accuracy => "`Exact`, `Fast` or `Half`".into(),
             Shape::Bool => "`true` or `false`".into(),
             Shape::Colour => "4 numbers `(r, g, b, a)`".into(),
             Shape::Position => "4 numbers `(x, y, z, w)`, w = 0 for a directional light".into(),
