@@ -7,6 +7,7 @@ mod brdf;
 mod golden;
 mod gpu;
 mod guards;
+mod half;
 mod preview;
 mod reference;
 mod spec_errors;
