@@ -8,6 +8,7 @@ mod fog;
 mod golden;
 mod gpu;
 mod guards;
+mod half;
 mod preview;
 mod reference;
 mod shapes;

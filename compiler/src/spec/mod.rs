@@ -60,6 +60,31 @@ pub enum Accuracy {
     /// renormalisation of the interpolated normal: the cheapest shader,
     /// with a broader highlight.
     Approximate,
+    /// `Exact`'s operations with the per-light lighting arithmetic (the
+    /// dot products of unit vectors, the half vector, the powers) in
+    /// `f16`, for adapters with `SHADER_F16`; transforms, distances,
+    /// attenuation and colours stay `f32`. WGSL and SPIR-V only.
+    Half,
+}
+
+impl Accuracy {
+    /// Every tier, in the order the docs list them.
+    pub const ALL: [Accuracy; 4] = [
+        Accuracy::Exact,
+        Accuracy::Fast,
+        Accuracy::Approximate,
+        Accuracy::Half,
+    ];
+
+    /// The tier's name as the spec writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Accuracy::Exact => "Exact",
+            Accuracy::Fast => "Fast",
+            Accuracy::Approximate => "Approximate",
+            Accuracy::Half => "Half",
+        }
+    }
 }
 
 /// A material: GL's `glMaterialfv` state for one face.
