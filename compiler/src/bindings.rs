@@ -90,10 +90,185 @@ pub fn rust_module(compiled: &Compiled, options: &BindingsOptions) -> Result<Str
     range_error(&mut out);
     uniforms(&mut out, compiled);
     helpers(&mut out, compiled);
+    textures(&mut out, compiled);
     if options.wgpu {
         wgpu_items(&mut out);
+        wgpu_texture_items(&mut out, compiled);
     }
     Ok(out.text)
+}
+
+/// A textured scene's texture ABI and texels (nothing for an untextured one).
+fn textures(out: &mut Out, compiled: &Compiled) {
+    let textures = &compiled.program().textures;
+    if textures.is_empty() {
+        return;
+    }
+    let items = [
+        (
+            "The texture coordinate's location (`vec2<f32>`), read from a second vertex\nbuffer of `[f32; 2]` (or any buffer: the shaders fix only the location).",
+            "TEXCOORD_LOCATION: u32",
+            abi::TEXCOORD_LOCATION.to_string(),
+        ),
+        (
+            "The byte stride of one texture coordinate, `[f32; 2]`.",
+            "TEXCOORD_STRIDE: u64",
+            "8".to_string(),
+        ),
+        (
+            "The bind group of the sampler and the textures.",
+            "TEXTURES_GROUP: u32",
+            abi::TEXTURES_GROUP.to_string(),
+        ),
+        (
+            "The sampler's binding in [`TEXTURES_GROUP`]: nearest filtering, repeat wrapping.",
+            "SAMPLER_BINDING: u32",
+            abi::SAMPLER_BINDING.to_string(),
+        ),
+    ];
+    for (doc, decl, value) in items {
+        out.doc(0, doc);
+        out.line(0, &format!("pub const {decl} = {value};"));
+    }
+    for t in textures {
+        let upper = t.name.to_uppercase();
+        out.doc(
+            0,
+            &format!("The binding of `{}` in [`TEXTURES_GROUP`].", t.name),
+        );
+        out.line(
+            0,
+            &format!("pub const {upper}_BINDING: u32 = {};", t.binding),
+        );
+        out.doc(0, &format!("`{}`'s `[width, height]` in texels.", t.name));
+        out.line(
+            0,
+            &format!(
+                "pub const {upper}_SIZE: [u32; 2] = [{}, {}];",
+                t.width, t.height
+            ),
+        );
+        out.doc(
+            0,
+            &format!(
+                "`{}`'s RGBA texels as the spec defines them, row-major from row 0\n(texture coordinate `v` near 0), for an `Rgba32Float` texture.",
+                t.name
+            ),
+        );
+        out.line(0, &format!("pub const {upper}_TEXELS: &[[f32; 4]] = &["));
+        for texel in &t.texels {
+            out.line(1, &format!("{},", f32_array(texel)));
+        }
+        out.line(0, "];");
+    }
+    out.blank();
+}
+
+/// The wgpu layouts of a textured scene's second vertex buffer and texture group.
+fn wgpu_texture_items(out: &mut Out, compiled: &Compiled) {
+    let textures = &compiled.program().textures;
+    if textures.is_empty() {
+        return;
+    }
+    out.blank();
+    out.doc(
+        0,
+        "The texture-coordinate buffer's layout: one `Float32x2` at [`TEXCOORD_LOCATION`].",
+    );
+    out.line(
+        0,
+        "pub const TEXCOORD_ATTRIBUTES: [wgpu::VertexAttribute; 1] = [wgpu::VertexAttribute {",
+    );
+    out.line(1, "format: wgpu::VertexFormat::Float32x2,");
+    out.line(1, "offset: 0,");
+    out.line(1, "shader_location: TEXCOORD_LOCATION,");
+    out.line(0, "}];");
+    out.blank();
+    out.doc(
+        0,
+        "A second vertex buffer of `[f32; 2]` texture coordinates (stride 8).",
+    );
+    out.line(
+        0,
+        "pub const fn texcoord_buffer_layout() -> wgpu::VertexBufferLayout<'static> {",
+    );
+    out.line(1, "wgpu::VertexBufferLayout {");
+    out.line(2, "array_stride: TEXCOORD_STRIDE,");
+    out.line(2, "step_mode: wgpu::VertexStepMode::Vertex,");
+    out.line(2, "attributes: &TEXCOORD_ATTRIBUTES,");
+    out.line(1, "}");
+    out.line(0, "}");
+    out.blank();
+    out.doc(
+        0,
+        "The format the texels are meant for: `f32` RGBA, stored exactly.",
+    );
+    out.line(
+        0,
+        "pub const TEXTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;",
+    );
+    out.blank();
+    out.doc(
+        0,
+        "The sampler: nearest filtering and repeat wrapping in every direction.",
+    );
+    out.line(
+        0,
+        "pub fn sampler_descriptor() -> wgpu::SamplerDescriptor<'static> {",
+    );
+    out.line(1, "wgpu::SamplerDescriptor {");
+    out.line(2, "label: Some(\"lightc nearest, repeat\"),");
+    for axis in ["u", "v", "w"] {
+        out.line(
+            2,
+            &format!("address_mode_{axis}: wgpu::AddressMode::Repeat,"),
+        );
+    }
+    out.line(2, "mag_filter: wgpu::FilterMode::Nearest,");
+    out.line(2, "min_filter: wgpu::FilterMode::Nearest,");
+    out.line(2, "mipmap_filter: wgpu::MipmapFilterMode::Nearest,");
+    out.line(2, "..Default::default()");
+    out.line(1, "}");
+    out.line(0, "}");
+    out.blank();
+    let n = textures.len() + 1;
+    out.doc(
+        0,
+        "The texture bind group layout's entries: the sampler at [`SAMPLER_BINDING`]\n(non-filtering), then each texture (`texture_2d<f32>`, unfilterable float), in\nbinding order.",
+    );
+    out.line(
+        0,
+        &format!(
+            "pub const fn texture_bind_group_layout_entries() -> [wgpu::BindGroupLayoutEntry; {n}] {{"
+        ),
+    );
+    out.line(1, "[");
+    out.line(2, "wgpu::BindGroupLayoutEntry {");
+    out.line(3, "binding: SAMPLER_BINDING,");
+    out.line(3, "visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,");
+    out.line(
+        3,
+        "ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::NonFiltering),",
+    );
+    out.line(3, "count: None,");
+    out.line(2, "},");
+    for t in textures {
+        out.line(2, "wgpu::BindGroupLayoutEntry {");
+        out.line(3, &format!("binding: {}_BINDING,", t.name.to_uppercase()));
+        out.line(3, "visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,");
+        out.line(3, "ty: wgpu::BindingType::Texture {");
+        out.line(
+            4,
+            "sample_type: wgpu::TextureSampleType::Float { filterable: false },",
+        );
+        out.line(4, "view_dimension: wgpu::TextureViewDimension::D2,");
+        out.line(4, "multisampled: false,");
+        out.line(3, "},");
+        out.line(3, "count: None,");
+        out.line(2, "},");
+    }
+    out.line(1, "]");
+    out.line(0, "}");
 }
 
 /// The generated text, line by line.
@@ -792,6 +967,9 @@ fn parameter(out: &mut Out, scene: &Scene, param: Param) {
                 Range::Cutoff => format!("!((0.0..=90.0).contains(&{arg}) || {arg} == 180.0)"),
                 Range::NonNegative => format!("!{arg}.is_finite() || {arg} < 0.0"),
                 Range::Any => format!("!{arg}.is_finite()"),
+                Range::Unit | Range::TextureSize => {
+                    unreachable!("no runtime parameter is a texel or a texture size")
+                }
             };
             out.line(2, &format!("if {test} {{"));
             out.line(3, "return Err(RangeError {");

@@ -70,6 +70,14 @@ pub struct Sample {
     pub normal: [f64; 3],
 }
 
+/// The texture-space attributes at a sample, for textured scenes
+/// (`docs/abi.md`: the vertex input at location 2).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Surface {
+    /// The texture coordinate `(u, v)`.
+    pub texcoord: [f64; 2],
+}
+
 /// Compilation options.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Options {
@@ -237,12 +245,26 @@ impl Compiled {
         precision: Precision,
         uniforms: &interp::Uniforms<f64>,
     ) -> [f64; 4] {
+        self.eval_at(sample, &Surface::default(), face, precision, uniforms)
+    }
+
+    /// The colour at a sample with its texture-space attributes and
+    /// explicit uniform values.
+    pub fn eval_at(
+        &self,
+        sample: &Sample,
+        surface: &Surface,
+        face: Face,
+        precision: Precision,
+        uniforms: &interp::Uniforms<f64>,
+    ) -> [f64; 4] {
         let front_facing = face == Face::Front;
         match precision {
             Precision::F64 => {
                 let env = interp::Env {
                     position: sample.position,
                     normal: sample.normal,
+                    texcoord: surface.texcoord,
                     front_facing,
                     uniforms: uniforms.clone(),
                 };
@@ -252,6 +274,7 @@ impl Compiled {
                 let env = interp::Env {
                     position: sample.position.map(|x| x as f32),
                     normal: sample.normal.map(|x| x as f32),
+                    texcoord: surface.texcoord.map(|x| x as f32),
                     front_facing,
                     uniforms: uniforms.to::<f32>(),
                 };

@@ -67,8 +67,11 @@ impl Term {
 /// Builds the lighting program for a scene.
 pub fn build(scene: &Scene, options: BuildOptions) -> Program {
     let general = options.specialize == Specialize::None;
+    let mut b = Builder::new(!general);
+    let maps = declare_textures(&mut b, scene);
     let mut l = Lighting {
-        b: Builder::new(!general),
+        b,
+        maps,
         scene,
         general,
         fast: scene.accuracy == Accuracy::Fast,
@@ -85,8 +88,49 @@ pub fn build(scene: &Scene, options: BuildOptions) -> Program {
     l.b.finish(position, color, l.params)
 }
 
+/// The texture maps a scene declares, in binding order, with the IR's
+/// view of their texels.
+fn declare_textures(b: &mut Builder, scene: &Scene) -> Maps {
+    use crate::lower::abi;
+    let mut declare = |texture: Option<&crate::spec::Texture>, name: &str, binding: u32| {
+        texture.map(|t| {
+            let [width, height] = t.size();
+            let index = b.texture(crate::ir::Texture {
+                name: name.into(),
+                binding,
+                width,
+                height,
+                texels: t.texels(),
+            });
+            (index, [width, height])
+        })
+    };
+    let textures = &scene.textures;
+    Maps {
+        diffuse: declare(
+            textures.diffuse.as_ref(),
+            abi::DIFFUSE_MAP,
+            abi::DIFFUSE_MAP_BINDING,
+        ),
+        specular: declare(
+            textures.specular.as_ref(),
+            abi::SPECULAR_MAP,
+            abi::SPECULAR_MAP_BINDING,
+        ),
+    }
+}
+
+/// The declared texture maps: each one's index in `Program::textures`, and
+/// its size.
+#[derive(Clone, Copy, Debug, Default)]
+struct Maps {
+    diffuse: Option<(u16, [u32; 2])>,
+    specular: Option<(u16, [u32; 2])>,
+}
+
 struct Lighting<'a> {
     b: Builder,
+    maps: Maps,
     scene: &'a Scene,
     general: bool,
     /// The `Fast` tier's operations (`docs/accuracy.md`).
@@ -239,14 +283,69 @@ impl Lighting<'_> {
                     let front = self.material(Side::Front);
                     let back = self.material(Side::Back);
                     let material = self.select_material(use_front, &front, &back);
+                    let material = self.textured(material);
                     self.shade(eye, n, &material)
                 } else {
                     let material = self.material(Side::Front);
+                    let material = self.textured(material);
                     self.shade(eye, n, &material)
                 }
             }
         };
         (clip, color)
+    }
+
+    /// The material modulated by the texture maps at the fragment's
+    /// texture coordinate: the diffuse map's RGB multiplies `a_cm` and
+    /// `d_cm`, its alpha the material's alpha, and the specular map's RGB
+    /// multiplies `s_cm`. Unchanged without maps.
+    fn textured(&mut self, m: MaterialTerms) -> MaterialTerms {
+        if self.maps.diffuse.is_none() && self.maps.specular.is_none() {
+            return m;
+        }
+        let texcoord = self.b.push(Expr::Input(Input::TexCoord));
+        let coord = self.b.push(Expr::Varying(texcoord));
+        // A known zero colour stays a known zero (its term is dropped).
+        let modulate = |b: &mut Builder, term: Term, rgb: Handle| Term {
+            h: b.mul(term.h, rgb),
+            known: term.is_known_zero(3).then_some([0.0; 4]),
+        };
+        let mut m = m;
+        if let Some(texture) = self.maps.diffuse {
+            let texel = self.sample(texture, coord);
+            let rgb = self.b.swizzle(texel, &[0, 1, 2]);
+            let alpha = self.b.swizzle(texel, &[3]);
+            m.ambient = modulate(&mut self.b, m.ambient, rgb);
+            m.diffuse = modulate(&mut self.b, m.diffuse, rgb);
+            m.alpha = self.b.mul(m.alpha, alpha);
+        }
+        if let Some(texture) = self.maps.specular {
+            let texel = self.sample(texture, coord);
+            let rgb = self.b.swizzle(texel, &[0, 1, 2]);
+            m.specular = modulate(&mut self.b, m.specular, rgb);
+        }
+        m
+    }
+
+    /// The texel of `texture` nearest `uv`, sampled at its centre:
+    /// `(⌊uv · size⌋ + ½) · (1 / size)`. The sizes are powers of two, so
+    /// both products are exact and the centre lies half a texel from every
+    /// edge: the texel is the nearest one under any filter and any
+    /// sub-texel precision (`docs/tolerances.md`, "Textures").
+    fn sample(&mut self, (texture, size): (u16, [u32; 2]), uv: Handle) -> Handle {
+        let [width, height] = size.map(f64::from);
+        let b = &mut self.b;
+        let size = b.push(Expr::Const(Const::vector([width, height, 0.0, 0.0], 2)));
+        let scaled = b.mul(uv, size);
+        let texel = b.unary(Unary::Floor, scaled);
+        let half = b.push(Expr::Const(Const::vector([0.5, 0.5, 0.0, 0.0], 2)));
+        let centre = b.add(texel, half);
+        let inverse = b.push(Expr::Const(Const::vector(
+            [1.0 / width, 1.0 / height, 0.0, 0.0],
+            2,
+        )));
+        let coord = b.mul(centre, inverse);
+        b.push(Expr::Sample { texture, coord })
     }
 
     /// The back face's normal: `−n` with `two_side`, else `n` (only the

@@ -500,21 +500,34 @@ fn run(command: Command) -> Result<(), Failure> {
             let text = std::fs::read_to_string(&samples).map_err(|e| {
                 Failure::input(format!("error: cannot read {}: {e}", samples.display()))
             })?;
-            let samples = lightc::samples::parse(&text, &samples.display().to_string())
-                .map_err(|e| Failure::input(format!("error: {e}")))?;
+            let file = samples.display().to_string();
+            // Only a textured scene reads texture coordinates (`u,v` after the normal).
+            let samples = if compiled.scene().textures.any() {
+                lightc::samples::parse_textured(&text, &file)
+            } else {
+                lightc::samples::parse(&text, &file)
+                    .map(|s| s.into_iter().map(|s| (s, Default::default())).collect())
+            }
+            .map_err(|e| Failure::input(format!("error: {e}")))?;
             let face = match face {
                 FaceArg::Front => Face::Front,
                 FaceArg::Back => Face::Back,
             };
             let mut out = String::new();
-            for sample in &samples {
+            let uniforms = compiled.default_uniforms();
+            for (sample, surface) in &samples {
                 let rgba = match evaluator {
-                    Evaluator::Interp => compiled.eval(sample, face, Precision::F64),
-                    Evaluator::InterpF32 => compiled.eval(sample, face, Precision::F32),
-                    Evaluator::Reference => lightc::reference::shade(
+                    Evaluator::Interp => {
+                        compiled.eval_at(sample, surface, face, Precision::F64, &uniforms)
+                    }
+                    Evaluator::InterpF32 => {
+                        compiled.eval_at(sample, surface, face, Precision::F32, &uniforms)
+                    }
+                    Evaluator::Reference => lightc::reference::shade_textured(
                         compiled.scene(),
                         sample.position,
                         sample.normal,
+                        surface.texcoord,
                         face,
                     ),
                 };

@@ -46,6 +46,21 @@ const MIN_ATTENUATION_DENOMINATOR: f64 = f32::MIN_POSITIVE as f64;
 /// `separate_specular`, the clamped primary plus the clamped specular sum,
 /// clamped again), and the material's diffuse alpha clamped to [0, 1].
 pub fn shade(scene: &Scene, position: [f64; 3], normal: [f64; 3], face: Face) -> [f64; 4] {
+    shade_textured(scene, position, normal, [0.0, 0.0], face)
+}
+
+/// [`shade`] at a texture coordinate: the texture maps modulate the
+/// material first. The diffuse map's texel `T_d` multiplies `a_cm` and
+/// `d_cm` (RGB) and the clamped alpha; the specular map's `T_s` multiplies
+/// `s_cm`. A texel is the one nearest the coordinate, repeating: column
+/// `⌊u · width⌋ mod width`, row `⌊v · height⌋ mod height`.
+pub fn shade_textured(
+    scene: &Scene,
+    position: [f64; 3],
+    normal: [f64; 3],
+    texcoord: [f64; 2],
+    face: Face,
+) -> [f64; 4] {
     let mv = &scene.model_view;
 
     // The eye-space vertex V = (MV · (p, 1)).xyz; MV is affine, so w stays 1.
@@ -75,9 +90,20 @@ pub fn shade(scene: &Scene, position: [f64; 3], normal: [f64; 3], face: Face) ->
         [0.0, 0.0, 1.0]
     };
 
-    let a_cm = rgb(material.ambient);
-    let d_cm = rgb(material.diffuse);
-    let s_cm = rgb(material.specular);
+    // The maps' texels at the coordinate; white where there is no map.
+    let t_d = scene
+        .textures
+        .diffuse
+        .as_ref()
+        .map_or([1.0; 4], |t| texel(t, texcoord));
+    let t_s = scene
+        .textures
+        .specular
+        .as_ref()
+        .map_or([1.0; 4], |t| texel(t, texcoord));
+    let a_cm = mul(rgb(material.ambient), rgb(t_d));
+    let d_cm = mul(rgb(material.diffuse), rgb(t_d));
+    let s_cm = mul(rgb(material.specular), rgb(t_s));
     let e_cm = rgb(material.emission);
 
     // The light-independent terms: emission e_cm plus global ambient a_cm * a_cs.
@@ -174,13 +200,37 @@ pub fn shade(scene: &Scene, position: [f64; 3], normal: [f64; 3], face: Face) ->
         clamp01(add(primary, secondary))
     };
 
-    // The alpha of c is the material's diffuse alpha, clamped to [0, 1].
+    // The alpha of c is the material's diffuse alpha, clamped to [0, 1],
+    // times the diffuse map's alpha.
     [
         colour[0],
         colour[1],
         colour[2],
-        material.diffuse[3].clamp(0.0, 1.0),
+        material.diffuse[3].clamp(0.0, 1.0) * t_d[3],
     ]
+}
+
+/// The texel of a map nearest `(u, v)`, from the pattern's definition
+/// (`docs/spec-format.md`, "Textures"), repeating in both directions.
+fn texel(texture: &crate::spec::Texture, [u, v]: [f64; 2]) -> [f64; 4] {
+    use crate::spec::Texture;
+    let [width, height] = texture.size().map(f64::from);
+    let i = (u * width).floor().rem_euclid(width);
+    let j = (v * height).floor().rem_euclid(height);
+    match texture {
+        Texture::Checker { a, b, .. } => {
+            if (i + j) % 2.0 == 0.0 {
+                *a
+            } else {
+                *b
+            }
+        }
+        Texture::Gradient { from, to, .. } => {
+            let t = if width > 1.0 { i / (width - 1.0) } else { 0.0 };
+            [0, 1, 2, 3].map(|c| from[c] + (to[c] - from[c]) * t)
+        }
+        Texture::Texels { texels, .. } => texels[(j * width + i) as usize],
+    }
 }
 
 /// GL's power for `(n ⊙ ĥ)^s_rm` and `(PV ⊙ ŝ)^s_rl`: `x^0` is 1 for every

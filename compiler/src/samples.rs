@@ -1,6 +1,7 @@
-//! The `eval` samples file: one `px,py,pz,nx,ny,nz` line per sample.
+//! The `eval` samples file: one `px,py,pz,nx,ny,nz` line per sample, or
+//! `px,py,pz,nx,ny,nz,u,v` for a textured scene.
 
-use crate::Sample;
+use crate::{Sample, Surface};
 
 /// A malformed samples file, with the line and column of the problem.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -19,6 +20,30 @@ pub struct SamplesError {
 /// Parses a samples file. Blank lines are skipped; every other line must be
 /// six comma-separated finite numbers (whitespace around them is allowed).
 pub fn parse(text: &str, file: &str) -> Result<Vec<Sample>, SamplesError> {
+    Ok(parse_lines(text, file, false)?
+        .into_iter()
+        .map(|(sample, _)| sample)
+        .collect())
+}
+
+/// Parses a samples file for a textured scene: each line is six numbers,
+/// or eight with the texture coordinate, `px,py,pz,nx,ny,nz,u,v` (six
+/// give `u = v = 0`).
+pub fn parse_textured(text: &str, file: &str) -> Result<Vec<(Sample, Surface)>, SamplesError> {
+    parse_lines(text, file, true)
+}
+
+fn parse_lines(
+    text: &str,
+    file: &str,
+    textured: bool,
+) -> Result<Vec<(Sample, Surface)>, SamplesError> {
+    let (most, shape) = if textured {
+        (8, "`px,py,pz,nx,ny,nz` or `px,py,pz,nx,ny,nz,u,v`")
+    } else {
+        (6, "`px,py,pz,nx,ny,nz`")
+    };
+    let exactly = if textured { "6 or 8" } else { "exactly 6" };
     let mut samples = Vec::new();
     for (index, line) in text.lines().enumerate() {
         if line.trim().is_empty() {
@@ -30,23 +55,23 @@ pub fn parse(text: &str, file: &str) -> Result<Vec<Sample>, SamplesError> {
             column,
             message,
         };
-        let mut values = [0.0f64; 6];
+        let mut values = [0.0f64; 8];
         let mut count = 0;
         let mut column = 1;
         for field in line.split(',') {
             let start = column + (field.len() - field.trim_start().len());
             column += field.chars().count() + 1;
             let token = field.trim();
-            if count == 6 {
+            if count == most {
                 return Err(fail(
                     start,
-                    "too many numbers: each sample is exactly 6, `px,py,pz,nx,ny,nz`".into(),
+                    format!("too many numbers: each sample is {exactly}, {shape}"),
                 ));
             }
             let value: f64 = token.parse().map_err(|_| {
                 fail(
                     start,
-                    format!("`{token}` is not a number; each sample is `px,py,pz,nx,ny,nz`"),
+                    format!("`{token}` is not a number; each sample is {shape}"),
                 )
             })?;
             if !value.is_finite() {
@@ -58,16 +83,20 @@ pub fn parse(text: &str, file: &str) -> Result<Vec<Sample>, SamplesError> {
             values[count] = value;
             count += 1;
         }
-        if count != 6 {
+        if count != 6 && !(textured && count == 8) {
             return Err(fail(
                 line.chars().count() + 1,
-                format!("found {count} numbers; each sample is exactly 6, `px,py,pz,nx,ny,nz`"),
+                format!("found {count} numbers; each sample is {exactly}, {shape}"),
             ));
         }
-        samples.push(Sample {
+        let sample = Sample {
             position: [values[0], values[1], values[2]],
             normal: [values[3], values[4], values[5]],
-        });
+        };
+        let surface = Surface {
+            texcoord: [values[6], values[7]],
+        };
+        samples.push((sample, surface));
     }
     Ok(samples)
 }

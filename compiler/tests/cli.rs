@@ -86,6 +86,56 @@ fn eval_gl_defaults_gives_the_lecture_value() {
 }
 
 #[test]
+fn eval_reads_texture_coordinates_for_a_textured_scene() {
+    // textured.ron: u = 0.01 is in the checker's texel 0 (colour `a`,
+    // alpha 1), u = 0.2 in texel 1 (colour `b`, alpha 0.5); six numbers
+    // mean u = v = 0.
+    let samples = scratch("textured.txt");
+    std::fs::write(
+        &samples,
+        "0,0,0,0,0,1,0.01,0.01\n0,0,0,0,0,1,0.2,0.01\n0,0,0,0,0,1\n",
+    )
+    .unwrap();
+    let out = lightc(&[
+        "eval",
+        "specs/textured.ron",
+        "--samples",
+        samples.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let lines: Vec<String> = stdout(&out).lines().map(str::to_owned).collect();
+    assert_eq!(lines.len(), 3);
+    assert!(
+        lines[0].ends_with(",1") && lines[1].ends_with(",0.5"),
+        "{lines:?}"
+    );
+    assert_eq!(lines[0], lines[2]);
+    // Seven numbers are neither form; untextured scenes keep six.
+    std::fs::write(&samples, "0,0,0,0,0,1,0.5\n").unwrap();
+    let out = lightc(&[
+        "eval",
+        "specs/textured.ron",
+        "--samples",
+        samples.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        stderr(&out).contains("each sample is 6 or 8"),
+        "{}",
+        stderr(&out)
+    );
+    std::fs::write(&samples, "0,0,0,0,0,1,0.5,0.5\n").unwrap();
+    let out = lightc(&[
+        "eval",
+        "specs/gl_defaults.ron",
+        "--samples",
+        samples.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("exactly 6"), "{}", stderr(&out));
+}
+
+#[test]
 fn eval_prints_round_trip_values_in_order() {
     let samples = scratch("order.txt");
     std::fs::write(&samples, "0,0,0,0,0,1\n\n0,0,0,0,1,0\n0,0,0,0,0.6,0.8\n").unwrap();

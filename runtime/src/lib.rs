@@ -49,6 +49,33 @@ pub const POSITION_LOCATION: u32 = 0;
 pub const NORMAL_LOCATION: u32 = 1;
 /// The byte stride of one [`Vertex`]: two `Float32x3`.
 pub const VERTEX_STRIDE: u64 = 24;
+/// The texture coordinate's location (`lightc::lower::abi::TEXCOORD_LOCATION`),
+/// in a second vertex buffer of `Float32x2`s for textured pipelines.
+pub const TEXCOORD_LOCATION: u32 = 2;
+/// The byte stride of the texture-coordinate buffer: one `Float32x2`.
+pub const TEXCOORD_STRIDE: u64 = 8;
+/// The bind group of the sampler and the textures (`lightc::lower::abi::TEXTURES_GROUP`).
+pub const TEXTURES_GROUP: u32 = 1;
+/// The sampler's binding in [`TEXTURES_GROUP`] (`lightc::lower::abi::SAMPLER_BINDING`).
+pub const SAMPLER_BINDING: u32 = 0;
+/// The format textures are uploaded in: `f32` texels, stored exactly, and
+/// not filterable, so `NEAREST` is the only filter (the GL backend sets it
+/// on the texture itself, which is what passthrough GLSL samples with).
+pub const TEXTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
+
+/// A 2D texture to bind at `binding` of [`TEXTURES_GROUP`], sampled with
+/// nearest filtering and repeat wrapping.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Texture {
+    /// Its binding.
+    pub binding: u32,
+    /// Width in texels.
+    pub width: u32,
+    /// Height in texels.
+    pub height: u32,
+    /// RGBA texels, row-major from row 0 (texture coordinate `v` near 0).
+    pub texels: Vec<[f32; 4]>,
+}
 
 /// The colour every pixel is cleared to. Lighting outputs are clamped to
 /// [0, 1], so a pixel that still holds it was not drawn.
@@ -249,6 +276,8 @@ pub struct Pipeline {
     pipeline: wgpu::RenderPipeline,
     topology: Topology,
     depth: Depth,
+    /// The textures' bind group layout and bindings, for a textured pipeline.
+    textures: Option<(wgpu::BindGroupLayout, Vec<u32>)>,
 }
 
 /// A render set up once and drawn any number of times: its pipeline,
@@ -261,6 +290,8 @@ pub struct Frame {
     vertex_buffer: wgpu::Buffer,
     index_buffer: Option<wgpu::Buffer>,
     bind_group: wgpu::BindGroup,
+    texcoord_buffer: Option<wgpu::Buffer>,
+    texture_group: Option<wgpu::BindGroup>,
     stride: usize,
     ranges: Vec<Range<u32>>,
     texture: wgpu::Texture,
@@ -422,6 +453,37 @@ impl Gpu {
         topology: Topology,
         depth: Depth,
     ) -> Result<Pipeline, RuntimeError> {
+        self.build_pipeline(shaders, topology, depth, None)
+    }
+
+    /// [`Gpu::pipeline_with`] for textured shaders: a second vertex buffer
+    /// of texture coordinates (`Float32x2` at [`TEXCOORD_LOCATION`]), and
+    /// bind group [`TEXTURES_GROUP`] holding a non-filtering sampler at
+    /// [`SAMPLER_BINDING`] and one unfilterable-float 2D texture at each of
+    /// `bindings` (in increasing order, as the GL backend numbers its
+    /// texture units by layout order).
+    pub fn textured_pipeline(
+        &self,
+        shaders: &Shaders,
+        topology: Topology,
+        depth: Depth,
+        bindings: &[u32],
+    ) -> Result<Pipeline, RuntimeError> {
+        if bindings.windows(2).any(|w| w[0] >= w[1]) || bindings.contains(&SAMPLER_BINDING) {
+            return Err(RuntimeError::Mismatch(format!(
+                "texture bindings must increase and leave {SAMPLER_BINDING} to the sampler"
+            )));
+        }
+        self.build_pipeline(shaders, topology, depth, Some(bindings))
+    }
+
+    fn build_pipeline(
+        &self,
+        shaders: &Shaders,
+        topology: Topology,
+        depth: Depth,
+        textures: Option<&[u32]>,
+    ) -> Result<Pipeline, RuntimeError> {
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let entry = |name: &'static str| wgpu::PassthroughShaderEntryPoint {
             name: Cow::Borrowed(name),
@@ -488,16 +550,60 @@ impl Gpu {
                 shader_location: NORMAL_LOCATION,
             },
         ];
-        let buffers = [Some(wgpu::VertexBufferLayout {
+        let texcoord_attribute = [wgpu::VertexAttribute {
+            format: wgpu::VertexFormat::Float32x2,
+            offset: 0,
+            shader_location: TEXCOORD_LOCATION,
+        }];
+        let mut buffers = vec![Some(wgpu::VertexBufferLayout {
             array_stride: VERTEX_STRIDE,
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &attributes,
         })];
+        let mut texture_layout = None;
+        let mut own_layout = None;
+        if let Some(bindings) = textures {
+            buffers.push(Some(wgpu::VertexBufferLayout {
+                array_stride: TEXCOORD_STRIDE,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &texcoord_attribute,
+            }));
+            let mut entries = vec![wgpu::BindGroupLayoutEntry {
+                binding: SAMPLER_BINDING,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::NonFiltering),
+                count: None,
+            }];
+            entries.extend(bindings.iter().map(|&binding| wgpu::BindGroupLayoutEntry {
+                binding,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            }));
+            let layout = self
+                .device
+                .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                    label: Some("textures"),
+                    entries: &entries,
+                });
+            own_layout = Some(self.device.create_pipeline_layout(
+                &wgpu::PipelineLayoutDescriptor {
+                    label: Some("lightc textured"),
+                    bind_group_layouts: &[Some(&self.layout), Some(&layout)],
+                    immediate_size: 0,
+                },
+            ));
+            texture_layout = Some((layout, bindings.to_vec()));
+        }
         let pipeline = self
             .device
             .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some("lightc"),
-                layout: Some(&self.pipeline_layout),
+                layout: Some(own_layout.as_ref().unwrap_or(&self.pipeline_layout)),
                 vertex: wgpu::VertexState {
                     module: &vertex_module,
                     entry_point: Some(vertex_entry),
@@ -545,6 +651,7 @@ impl Gpu {
             pipeline,
             topology,
             depth,
+            textures: texture_layout,
         })
     }
 
@@ -581,6 +688,60 @@ impl Gpu {
         indices: Option<&[u32]>,
         draws: &[Draw],
     ) -> Result<Frame, RuntimeError> {
+        self.textured_frame(pipeline, size, vertices, &[], indices, draws, &[])
+    }
+
+    /// [`Gpu::frame`] for a [`Gpu::textured_pipeline`]: one texture
+    /// coordinate per vertex, and the textures, one per binding the
+    /// pipeline was built with, uploaded as [`TEXTURE_FORMAT`] (one mip
+    /// level) and sampled with nearest filtering and repeat wrapping.
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "one frame's whole input, as `frame` takes it"
+    )]
+    pub fn textured_frame(
+        &self,
+        pipeline: &Pipeline,
+        size: Size,
+        vertices: &[Vertex],
+        texcoords: &[[f32; 2]],
+        indices: Option<&[u32]>,
+        draws: &[Draw],
+        textures: &[Texture],
+    ) -> Result<Frame, RuntimeError> {
+        let texture_group = match &pipeline.textures {
+            None if textures.is_empty() && texcoords.is_empty() => None,
+            None => {
+                return Err(RuntimeError::Mismatch(
+                    "textures and texture coordinates need a textured pipeline".into(),
+                ));
+            }
+            Some((layout, bindings)) => {
+                if texcoords.len() != vertices.len() {
+                    return Err(RuntimeError::Mismatch(format!(
+                        "{} texture coordinates for {} vertices",
+                        texcoords.len(),
+                        vertices.len()
+                    )));
+                }
+                let given: Vec<u32> = textures.iter().map(|t| t.binding).collect();
+                if &given != bindings {
+                    return Err(RuntimeError::Mismatch(format!(
+                        "the pipeline binds textures at {bindings:?}, the frame gives {given:?}"
+                    )));
+                }
+                Some(self.texture_group(layout, textures)?)
+            }
+        };
+        let texcoord_buffer = texture_group.as_ref().map(|_| {
+            let mut bytes: Vec<u8> = texcoords
+                .iter()
+                .flatten()
+                .flat_map(|x| x.to_le_bytes())
+                .collect();
+            bytes.resize(bytes.len().max(TEXCOORD_STRIDE as usize), 0);
+            self.buffer("texcoords", &bytes, wgpu::BufferUsages::VERTEX)
+        });
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let device = &self.device;
         let mut vertex_bytes = Vec::with_capacity(vertices.len() * VERTEX_STRIDE as usize);
@@ -667,6 +828,8 @@ impl Gpu {
             vertex_buffer,
             index_buffer,
             bind_group,
+            texcoord_buffer,
+            texture_group,
             stride,
             ranges: draws.iter().map(|d| d.range.clone()).collect(),
             texture,
@@ -722,6 +885,12 @@ impl Gpu {
             });
             pass.set_pipeline(&frame.pipeline);
             pass.set_vertex_buffer(0, frame.vertex_buffer.slice(..));
+            if let Some(texcoords) = &frame.texcoord_buffer {
+                pass.set_vertex_buffer(1, texcoords.slice(..));
+            }
+            if let Some(group) = &frame.texture_group {
+                pass.set_bind_group(TEXTURES_GROUP, group, &[]);
+            }
             if let Some(index_buffer) = &frame.index_buffer {
                 pass.set_index_buffer(index_buffer.slice(..), wgpu::IndexFormat::Uint32);
             }
@@ -834,6 +1003,118 @@ impl Gpu {
             range: 0..indices.len() as u32,
         };
         self.render(&pipeline, size, vertices, Some(indices), &[draw])
+    }
+
+    /// [`Gpu::render_triangles`] with textures: a depth-tested textured
+    /// pipeline, one texture coordinate per vertex.
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "render_triangles' input and the two texture inputs"
+    )]
+    pub fn render_textured_triangles(
+        &self,
+        shaders: &Shaders,
+        vertices: &[Vertex],
+        texcoords: &[[f32; 2]],
+        indices: &[u32],
+        uniforms: &[u8],
+        textures: &[Texture],
+        size: Size,
+    ) -> Result<Vec<[f32; 4]>, RuntimeError> {
+        let bindings: Vec<u32> = textures.iter().map(|t| t.binding).collect();
+        let pipeline =
+            self.textured_pipeline(shaders, Topology::Triangles, Depth::Test, &bindings)?;
+        let draw = Draw {
+            uniforms: uniforms.to_vec(),
+            range: 0..indices.len() as u32,
+        };
+        let frame = self.textured_frame(
+            &pipeline,
+            size,
+            vertices,
+            texcoords,
+            Some(indices),
+            &[draw],
+            textures,
+        )?;
+        self.draw(&frame, 1)?;
+        self.read(&frame)
+    }
+
+    /// Uploads the textures and binds them with a nearest, repeating sampler.
+    fn texture_group(
+        &self,
+        layout: &wgpu::BindGroupLayout,
+        textures: &[Texture],
+    ) -> Result<wgpu::BindGroup, RuntimeError> {
+        use wgpu::util::DeviceExt;
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let sampler = self.device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("nearest, repeat"),
+            address_mode_u: wgpu::AddressMode::Repeat,
+            address_mode_v: wgpu::AddressMode::Repeat,
+            address_mode_w: wgpu::AddressMode::Repeat,
+            mag_filter: wgpu::FilterMode::Nearest,
+            min_filter: wgpu::FilterMode::Nearest,
+            mipmap_filter: wgpu::MipmapFilterMode::Nearest,
+            ..Default::default()
+        });
+        let mut views = Vec::with_capacity(textures.len());
+        for t in textures {
+            if t.width == 0 || t.height == 0 || t.texels.len() != (t.width * t.height) as usize {
+                return Err(RuntimeError::Mismatch(format!(
+                    "texture at binding {} has {} texels for {} × {}",
+                    t.binding,
+                    t.texels.len(),
+                    t.width,
+                    t.height
+                )));
+            }
+            let bytes: Vec<u8> = t
+                .texels
+                .iter()
+                .flatten()
+                .flat_map(|x| x.to_le_bytes())
+                .collect();
+            let texture = self.device.create_texture_with_data(
+                &self.queue,
+                &wgpu::TextureDescriptor {
+                    label: Some("lightc texture"),
+                    size: wgpu::Extent3d {
+                        width: t.width,
+                        height: t.height,
+                        depth_or_array_layers: 1,
+                    },
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: TEXTURE_FORMAT,
+                    usage: wgpu::TextureUsages::TEXTURE_BINDING,
+                    view_formats: &[],
+                },
+                wgpu::util::TextureDataOrder::LayerMajor,
+                &bytes,
+            );
+            views.push((
+                t.binding,
+                texture.create_view(&wgpu::TextureViewDescriptor::default()),
+            ));
+        }
+        let mut entries = vec![wgpu::BindGroupEntry {
+            binding: SAMPLER_BINDING,
+            resource: wgpu::BindingResource::Sampler(&sampler),
+        }];
+        entries.extend(views.iter().map(|(binding, view)| wgpu::BindGroupEntry {
+            binding: *binding,
+            resource: wgpu::BindingResource::TextureView(view),
+        }));
+        let group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("textures"),
+            layout,
+            entries: &entries,
+        });
+        self.check("uploading the textures", pollster::block_on(scope.pop()))?;
+        Ok(group)
     }
 
     fn buffer(&self, label: &str, bytes: &[u8], usage: wgpu::BufferUsages) -> wgpu::Buffer {

@@ -113,10 +113,12 @@ fn every_spec_in_both_frequencies_on_every_target() {
             &Target::ALL,
         )
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        // A textured spec is checked only as written: its maps need PerFragment.
+        let frequencies = if scene.textures.any() { 1 } else { 2 };
         assert_eq!(
             reports.len(),
-            6,
-            "{}: 3 targets × 2 frequencies",
+            3 * frequencies,
+            "{}: 3 targets × {frequencies} frequencies",
             path.display()
         );
         for report in &reports {

@@ -11,4 +11,5 @@ mod preview;
 mod reference;
 mod spec_errors;
 mod specialize;
+mod textures;
 mod validators;

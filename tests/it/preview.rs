@@ -299,3 +299,36 @@ fn preview_materials_look_as_the_lecture_says() {
     );
     assert!(ebony.bright < 0.1, "ebony bright share {}", ebony.bright);
 }
+
+#[test]
+fn a_textured_sphere_shows_its_checker() {
+    // textured.ron's checker is yellow (r > b) and blue (b > r) squares,
+    // 8 round the equator and 4 from pole to pole: both colours show, and
+    // the same scene without maps has its grey material's hue (the second
+    // light is bluish, so r = g ≤ b).
+    let textured = spec("textured.ron");
+    let Some(image) = render(&textured, SIZE) else {
+        return;
+    };
+    let pixels = disc(&image);
+    let r = |c: &[u8; 3]| i32::from(c[0]);
+    let b = |c: &[u8; 3]| i32::from(c[2]);
+    let yellow = pixels.iter().filter(|(_, _, c)| r(c) > b(c) + 40).count();
+    let blue = pixels.iter().filter(|(_, _, c)| b(c) > r(c) + 40).count();
+    assert!(
+        yellow > pixels.len() / 5 && blue > pixels.len() / 5,
+        "{yellow} yellow and {blue} blue of {} pixels",
+        pixels.len()
+    );
+    let plain = Scene {
+        textures: Default::default(),
+        ..textured
+    };
+    let image = render(&plain, SIZE).expect("rendered above");
+    assert!(
+        disc(&image)
+            .iter()
+            .all(|(_, _, c)| c[0].abs_diff(c[1]) <= 1 && c[0] <= c[2]),
+        "an untextured grey sphere has r = g <= b"
+    );
+}

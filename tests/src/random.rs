@@ -110,6 +110,7 @@ pub fn scene(rng: &mut Rng) -> Scene {
             None
         },
         lights: (0..light_count).map(|_| light(rng)).collect(),
+        textures: Default::default(),
     }
 }
 

@@ -224,6 +224,33 @@ pub fn glsl(lowered: &Lowered, version: GlslVersion, stage: Stage) -> Result<Str
         },
         0,
     );
+    // Texture units count textures alone, in binding order, as wgpu's GL
+    // backend numbers them (`docs/abi.md`); the sampler is folded into each
+    // `sampler2D`.
+    let mut images: Vec<u32> = lowered
+        .module
+        .global_variables
+        .iter()
+        .filter(|(_, g)| {
+            matches!(
+                lowered.module.types[g.ty].inner,
+                naga::TypeInner::Image { .. }
+            )
+        })
+        .filter_map(|(_, g)| g.binding.as_ref())
+        .filter(|b| b.group == abi::TEXTURES_GROUP)
+        .map(|b| b.binding)
+        .collect();
+    images.sort_unstable();
+    for (unit, binding) in images.into_iter().enumerate() {
+        binding_map.insert(
+            naga::ResourceBinding {
+                group: abi::TEXTURES_GROUP,
+                binding,
+            },
+            unit as u8,
+        );
+    }
     let options = glsl::Options {
         version: version.naga(),
         writer_flags: glsl::WriterFlags::ADJUST_COORDINATE_SPACE,

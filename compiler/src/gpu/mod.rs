@@ -33,7 +33,7 @@ mod samples;
 
 pub use lightc_runtime::{Backend, Gpu, RuntimeError, Shaders, Size, Topology, Vertex};
 pub use report::{Failure, Report, format_table};
-pub use samples::{model_views, samples};
+pub use samples::{model_views, samples, texcoords};
 
 use crate::interp::bounds::{self, Bound, ColorBound, Interval};
 use crate::interp::{self, Env, Uniforms, Value};
@@ -187,6 +187,8 @@ struct Render {
     topology: Topology,
     size: Size,
     vertices: Vec<Vertex>,
+    /// One texture coordinate per vertex (textured programs only).
+    texcoords: Vec<[f32; 2]>,
     draws: Vec<lightc_runtime::Draw>,
     expected: Vec<Expected>,
 }
@@ -196,6 +198,8 @@ struct Render {
 #[derive(Clone, Debug)]
 pub struct Plan {
     samples: Vec<Sample>,
+    /// Each sample's texture coordinate ([`texcoords`]).
+    texcoords: Vec<[f64; 2]>,
     uniforms: Vec<Uniforms<f64>>,
     renders: Vec<Render>,
     /// Triangles dropped because their vertices could not be placed on
@@ -221,10 +225,16 @@ impl Default for PlanOptions {
     }
 }
 
-fn f32_env(sample: &Sample, front_facing: bool, uniforms: &Uniforms<f32>) -> Env<f32> {
+fn f32_env(
+    sample: &Sample,
+    texcoord: [f64; 2],
+    front_facing: bool,
+    uniforms: &Uniforms<f32>,
+) -> Env<f32> {
     Env {
         position: sample.position.map(|x| x as f32),
         normal: sample.normal.map(|x| x as f32),
+        texcoord: texcoord.map(|x| x as f32),
         front_facing,
         uniforms: uniforms.clone(),
     }
@@ -262,6 +272,7 @@ impl Plan {
     ) -> Plan {
         let mut plan = Plan {
             samples: samples.to_vec(),
+            texcoords: texcoords(samples.len()),
             uniforms: uniforms.to_vec(),
             renders: Vec::new(),
             skipped_triangles: 0,
@@ -286,9 +297,11 @@ impl Plan {
             topology: Topology::Points,
             size,
             vertices: Vec::new(),
+            texcoords: Vec::new(),
             draws: Vec::new(),
             expected: Vec::new(),
         };
+        let textured = !compiled.program().textures.is_empty();
         for (i, sample) in self.samples.iter().enumerate() {
             let (x, y) = (i as u32 % width, i as u32 / width);
             let (cx, cy) = pixel_ndc(f64::from(x) + 0.5, f64::from(y) + 0.5, size);
@@ -296,9 +309,12 @@ impl Plan {
             let mut draw_uniforms = uniforms.clone();
             draw_uniforms.projection = [[0.0; 4], [0.0; 4], [0.0; 4], [cx, cy, 0.5, 1.0]];
             let f32_uniforms = draw_uniforms.to::<f32>();
-            let env = f32_env(sample, true, &f32_uniforms);
+            let env = f32_env(sample, self.texcoords[i], true, &f32_uniforms);
             let (interp, bound) = expect(compiled, &env, &[], &[]);
             render.vertices.push(vertex(sample));
+            if textured {
+                render.texcoords.push(self.texcoords[i].map(|x| x as f32));
+            }
             render.draws.push(lightc_runtime::Draw {
                 uniforms: compiled.uniform_bytes(&draw_uniforms),
                 range: i as u32..i as u32 + 1,
@@ -332,9 +348,11 @@ impl Plan {
             topology: Topology::Triangles,
             size,
             vertices: Vec::new(),
+            texcoords: Vec::new(),
             draws: Vec::new(),
             expected: Vec::new(),
         };
+        let textured = !program.textures.is_empty();
         let n = self.samples.len();
         for t in 0..count {
             let vertices = [(3 * t) % n, (3 * t + 1) % n, (3 * t + 2) % n];
@@ -354,7 +372,7 @@ impl Plan {
             let mut at_vertex = Vec::new();
             let mut placed = true;
             for (k, &s) in vertices.iter().enumerate() {
-                let env = f32_env(&self.samples[s], front, &f32_uniforms);
+                let env = f32_env(&self.samples[s], self.texcoords[s], front, &f32_uniforms);
                 let values = interp::eval_all(program, &env, &[]);
                 let bounds = bounds::eval_all(program, &env, &[], &[]).values;
                 placed &= on_corner(&bounds[program.position.index()], corners[k], size);
@@ -372,6 +390,13 @@ impl Plan {
             render
                 .vertices
                 .extend(vertices.iter().map(|&s| vertex(&self.samples[s])));
+            if textured {
+                render.texcoords.extend(
+                    vertices
+                        .iter()
+                        .map(|&s| self.texcoords[s].map(|x| x as f32)),
+                );
+            }
             render.draws.push(lightc_runtime::Draw {
                 uniforms: compiled.uniform_bytes(&draw_uniforms),
                 range: first..first + 3,
@@ -386,7 +411,13 @@ impl Plan {
                     interp_varyings.push((h, value));
                     bound_varyings.push((h, bound));
                 }
-                let env = f32_env(&self.samples[vertices[0]], front, &f32_uniforms);
+                let first = vertices[0];
+                let env = f32_env(
+                    &self.samples[first],
+                    self.texcoords[first],
+                    front,
+                    &f32_uniforms,
+                );
                 let (interp, bound) = expect(compiled, &env, &interp_varyings, &bound_varyings);
                 render.expected.push(Expected {
                     probe: Probe::Fragment {
@@ -490,18 +521,39 @@ impl Plan {
         }
         let shaders = target.shaders(compiled)?;
         let mut report = Report::new(target, compiled.scene().shading);
+        let textures = runtime_textures(compiled.program());
+        let bindings: Vec<u32> = textures.iter().map(|t| t.binding).collect();
         let mut pipelines: Vec<(Topology, lightc_runtime::Pipeline)> = Vec::new();
         for render in &self.renders {
             if !pipelines.iter().any(|(t, _)| *t == render.topology) {
-                pipelines.push((render.topology, gpu.pipeline(&shaders, render.topology)?));
+                let pipeline = if textures.is_empty() {
+                    gpu.pipeline(&shaders, render.topology)?
+                } else {
+                    gpu.textured_pipeline(
+                        &shaders,
+                        render.topology,
+                        lightc_runtime::Depth::Off,
+                        &bindings,
+                    )?
+                };
+                pipelines.push((render.topology, pipeline));
             }
             let pipeline = &pipelines
                 .iter()
                 .find(|(t, _)| *t == render.topology)
                 .expect("built above")
                 .1;
-            let pixels =
-                gpu.render(pipeline, render.size, &render.vertices, None, &render.draws)?;
+            let frame = gpu.textured_frame(
+                pipeline,
+                render.size,
+                &render.vertices,
+                &render.texcoords,
+                None,
+                &render.draws,
+                &textures,
+            )?;
+            gpu.draw(&frame, 1)?;
+            let pixels = gpu.read(&frame)?;
             self.check(render, &pixels, &mut report);
         }
         Ok(report)
@@ -576,6 +628,21 @@ fn describe(probe: &Probe, samples: &[Sample], uniforms: usize) -> String {
             b[2]
         ),
     }
+}
+
+/// A program's textures as the runtime uploads them: the spec's texels
+/// rounded to `f32`, which `Rgba32Float` then holds exactly.
+pub fn runtime_textures(program: &crate::ir::Program) -> Vec<lightc_runtime::Texture> {
+    program
+        .textures
+        .iter()
+        .map(|t| lightc_runtime::Texture {
+            binding: t.binding,
+            width: t.width,
+            height: t.height,
+            texels: t.texels.iter().map(|c| c.map(|x| x as f32)).collect(),
+        })
+        .collect()
 }
 
 fn vertex(sample: &Sample) -> Vertex {
@@ -806,7 +873,8 @@ pub fn validate_scene(
     targets: &[Target],
 ) -> Result<Vec<Report>, ValidateError> {
     let mut shadings = vec![scene.shading];
-    if options.both_shadings {
+    // Texture maps need per-fragment shading: a textured scene has one.
+    if options.both_shadings && !scene.textures.any() {
         shadings.push(match scene.shading {
             crate::Shading::PerVertex => crate::Shading::PerFragment,
             crate::Shading::PerFragment => crate::Shading::PerVertex,
@@ -860,6 +928,9 @@ mod tests {
         assert_eq!(lightc_runtime::TRANSFORMS_SIZE, abi::TRANSFORMS_SIZE);
         assert_eq!(lightc_runtime::POSITION_LOCATION, abi::POSITION_LOCATION);
         assert_eq!(lightc_runtime::NORMAL_LOCATION, abi::NORMAL_LOCATION);
+        assert_eq!(lightc_runtime::TEXCOORD_LOCATION, abi::TEXCOORD_LOCATION);
+        assert_eq!(lightc_runtime::TEXTURES_GROUP, abi::TEXTURES_GROUP);
+        assert_eq!(lightc_runtime::SAMPLER_BINDING, abi::SAMPLER_BINDING);
     }
 
     #[test]

@@ -116,6 +116,9 @@ impl Default for PreviewOptions {
 pub struct Mesh {
     /// Position and normal per vertex.
     pub vertices: Vec<Vertex>,
+    /// The texture coordinate per vertex: `u` along the longitude, `v`
+    /// from the north pole (0) to the south pole (1).
+    pub texcoords: Vec<[f32; 2]>,
     /// Three indices per triangle.
     pub indices: Vec<u32>,
 }
@@ -123,11 +126,14 @@ pub struct Mesh {
 /// A unit sphere at the origin: `stacks` bands of latitude from the north
 /// pole (+y) down, `slices` of longitude, normals equal to positions, every
 /// triangle counter-clockwise seen from outside (the harness's front faces).
-/// The poles' degenerate triangles are left out.
+/// The poles' degenerate triangles are left out. Texture coordinates are
+/// `(j / slices, i / stacks)`: `u` turns once round the equator (the seam
+/// at φ = 0 has a vertex for each end), `v` runs from pole to pole.
 pub fn sphere(stacks: u32, slices: u32) -> Mesh {
     use std::f64::consts::{PI, TAU};
     let (stacks, slices) = (stacks.max(2), slices.max(3));
     let mut vertices = Vec::with_capacity(((stacks + 1) * (slices + 1)) as usize);
+    let mut texcoords = Vec::with_capacity(vertices.capacity());
     for i in 0..=stacks {
         let theta = PI * f64::from(i) / f64::from(stacks);
         for j in 0..=slices {
@@ -144,6 +150,10 @@ pub fn sphere(stacks: u32, slices: u32) -> Mesh {
                 position: p,
                 normal: p,
             });
+            texcoords.push([
+                (f64::from(j) / f64::from(slices)) as f32,
+                (f64::from(i) / f64::from(stacks)) as f32,
+            ]);
         }
     }
     let at = |i: u32, j: u32| i * (slices + 1) + j;
@@ -159,7 +169,11 @@ pub fn sphere(stacks: u32, slices: u32) -> Mesh {
             }
         }
     }
-    Mesh { vertices, indices }
+    Mesh {
+        vertices,
+        texcoords,
+        indices,
+    }
 }
 
 /// The preview's projection: a perspective of [`FOV_Y_DEGREES`] for a square
@@ -231,7 +245,20 @@ pub fn render(
         width: options.size,
         height: options.size,
     };
-    let pixels = gpu.render_triangles(&shaders, &mesh.vertices, &mesh.indices, &uniforms, size)?;
+    let textures = super::runtime_textures(compiled.program());
+    let pixels = if textures.is_empty() {
+        gpu.render_triangles(&shaders, &mesh.vertices, &mesh.indices, &uniforms, size)?
+    } else {
+        gpu.render_textured_triangles(
+            &shaders,
+            &mesh.vertices,
+            &mesh.texcoords,
+            &mesh.indices,
+            &uniforms,
+            &textures,
+            size,
+        )?
+    };
     let mut image = Image::new(size.width, size.height, BACKGROUND);
     for (i, rgba) in pixels.iter().enumerate() {
         if *rgba != lightc_runtime::CLEAR {

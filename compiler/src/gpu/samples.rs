@@ -79,6 +79,15 @@ pub fn samples(scene: &Scene, count: usize) -> Vec<Sample> {
     out
 }
 
+/// `count` texture coordinates, one per sample: spread over [−1.5, 2.5]²,
+/// so that repeat wrapping and negative coordinates are exercised.
+pub fn texcoords(count: usize) -> Vec<[f64; 2]> {
+    let mut rng = Rng(0x7e11_c00d);
+    (0..count)
+        .map(|_| [rng.range(-1.5, 2.5), rng.range(-1.5, 2.5)])
+        .collect()
+}
+
 /// `count` model-views: the scene's own first, then it composed with
 /// rotations, non-uniform scales and translations, as an animated scene
 /// would write them at run time.

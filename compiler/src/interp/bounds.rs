@@ -679,6 +679,56 @@ impl Bound {
     }
 }
 
+/// How far a GPU may move a coordinate in texel space before it picks
+/// the nearest texel: one step of Vulkan's least sub-texel precision,
+/// `subTexelPrecisionBits` ≥ 4, so 2⁻⁴ of a texel (`docs/tolerances.md`).
+pub const SUBTEXEL: f64 = 1.0 / 16.0;
+
+/// The texels a GPU may read for a coordinate in `coord`: the hull of every
+/// texel whose column and row the scaled coordinate may reach.
+///
+/// The exact texel-space range `[lo · n, hi · n]` is widened by
+/// [`SUBTEXEL`] for the sampler's fixed-point conversion, and by
+/// `n · 2⁻²² · max(|c|, 1)` for the scaling's own rounding (in `f32`,
+/// or in `fract(c)` first where the wrap is applied before the scale).
+/// A range that spans the texture reaches every column (or row).
+pub fn sample(texture: &crate::ir::Texture, coord: [Interval; 2]) -> [Interval; 4] {
+    let reach = |c: Interval, n: u32| -> Vec<u32> {
+        let n_f = f64::from(n);
+        let all = || (0..n).collect();
+        if !c.lo.is_finite() || !c.hi.is_finite() {
+            return all();
+        }
+        let slack = SUBTEXEL + n_f * 2f64.powi(-22) * c.magnitude().max(1.0);
+        let first = (c.lo * n_f - slack).floor();
+        let last = (c.hi * n_f + slack).floor();
+        if last - first + 1.0 >= n_f {
+            return all();
+        }
+        let mut out = Vec::new();
+        let mut k = first;
+        while k <= last {
+            out.push(k.rem_euclid(n_f) as u32);
+            k += 1.0;
+        }
+        out
+    };
+    let columns = reach(coord[0], texture.width);
+    let rows = reach(coord[1], texture.height);
+    let mut hull: Option<[Interval; 4]> = None;
+    for &j in &rows {
+        for &i in &columns {
+            let texel = texture.texel(i, j).map(|x| Interval::input(x as f32));
+            hull = Some(match hull {
+                None => texel,
+                Some(h) => std::array::from_fn(|c| h[c].hull(texel[c])),
+            });
+        }
+    }
+    // Both lists hold at least one index (n ≥ 1), so the hull exists.
+    hull.unwrap_or([Interval::ANY; 4])
+}
+
 /// The result of [`eval_all`]: every node's bound, and the comparisons
 /// that could go either way and were not forced.
 #[derive(Clone, Debug)]
@@ -707,6 +757,18 @@ pub fn eval_all(
         let value = match node.expr {
             Expr::Input(Input::Position) => Bound::vec3(env.position),
             Expr::Input(Input::Normal) => Bound::vec3(env.normal),
+            Expr::Input(Input::TexCoord) => {
+                let [u, v] = env.texcoord;
+                let zero = Interval::point(0.0);
+                Bound::Float([Interval::input(u), Interval::input(v), zero, zero], 2)
+            }
+            Expr::Sample { texture, coord } => {
+                let (uv, _) = values[coord.index()].float();
+                Bound::Float(
+                    sample(&program.textures[texture as usize], [uv[0], uv[1]]),
+                    4,
+                )
+            }
             Expr::Builtin(Builtin::FrontFacing) => Bound::Bool(if env.front_facing {
                 Truth::True
             } else {
@@ -754,8 +816,12 @@ pub fn apply(expr: &Expr, ty: Type, args: &[&Bound]) -> Bound {
             super::Value::Bool(b) => Bool(if b { Truth::True } else { Truth::False }),
             super::Value::Mat(..) => unreachable!("no matrix constants"),
         },
-        Expr::Input(_) | Expr::Builtin(_) | Expr::Uniform(_) | Expr::Varying(_) => {
-            unreachable!("{expr:?} has no operands to apply to")
+        Expr::Input(_)
+        | Expr::Builtin(_)
+        | Expr::Uniform(_)
+        | Expr::Varying(_)
+        | Expr::Sample { .. } => {
+            unreachable!("{expr:?} reads the environment or the program's textures")
         }
         Expr::Compose(_) => {
             let mut out = [zero; 4];
@@ -785,6 +851,13 @@ pub fn apply(expr: &Expr, ty: Type, args: &[&Bound]) -> Bound {
                 Unary::Sqrt => (0..n).for_each(|i| out[i] = sqrt(v[i])),
                 Unary::InverseSqrt => (0..n).for_each(|i| out[i] = inverse_sqrt(v[i])),
                 Unary::Exp2 => (0..n).for_each(|i| out[i] = exp2(v[i])),
+                // Exact and monotone.
+                Unary::Floor => (0..n).for_each(|i| {
+                    out[i] = Interval {
+                        lo: v[i].lo.floor(),
+                        hi: v[i].hi.floor(),
+                    }
+                }),
                 Unary::Length => return Float([length(&v[..n]), zero, zero, zero], 1),
                 Unary::Normalize => out[..n].copy_from_slice(&normalize(&v[..n])),
             }

@@ -14,7 +14,7 @@ mod value;
 
 pub use value::{Real, Value};
 
-use crate::ir::{Binary, Builtin, Expr, Handle, Input, Program, Type, Unary, Uniform};
+use crate::ir::{Binary, Builtin, Expr, Handle, Input, Program, Texture, Type, Unary, Uniform};
 
 /// The values a program reads from outside: attributes, built-ins, uniforms.
 #[derive(Clone, Debug)]
@@ -23,6 +23,8 @@ pub struct Env<R: Real> {
     pub position: [R; 3],
     /// The object-space normal attribute.
     pub normal: [R; 3],
+    /// The texture-coordinate attribute (read only by textured scenes).
+    pub texcoord: [R; 2],
     /// The fragment's facing.
     pub front_facing: bool,
     /// The uniform values.
@@ -96,6 +98,16 @@ pub fn eval_all<R: Real>(
         let value = match node.expr {
             Expr::Input(Input::Position) => Value::vec3(env.position),
             Expr::Input(Input::Normal) => Value::vec3(env.normal),
+            Expr::Input(Input::TexCoord) => {
+                Value::Float([env.texcoord[0], env.texcoord[1], R::ZERO, R::ZERO], 2)
+            }
+            Expr::Sample { texture, coord } => {
+                let (uv, _) = values[coord.index()].float();
+                Value::Float(
+                    sample(&program.textures[texture as usize], [uv[0], uv[1]]),
+                    4,
+                )
+            }
             Expr::Builtin(Builtin::FrontFacing) => Value::Bool(env.front_facing),
             Expr::Uniform(Uniform::ModelView) => Value::mat4(env.uniforms.model_view),
             Expr::Uniform(Uniform::Projection) => Value::mat4(env.uniforms.projection),
@@ -134,8 +146,12 @@ pub fn apply<R: Real>(expr: &Expr, ty: Type, args: &[&Value<R>]) -> Value<R> {
     use Value::{Bool, Float};
     match *expr {
         Expr::Const(c) => Value::of_const(c),
-        Expr::Input(_) | Expr::Builtin(_) | Expr::Uniform(_) | Expr::Varying(_) => {
-            unreachable!("{expr:?} has no operands to apply to")
+        Expr::Input(_)
+        | Expr::Builtin(_)
+        | Expr::Uniform(_)
+        | Expr::Varying(_)
+        | Expr::Sample { .. } => {
+            unreachable!("{expr:?} reads the environment or the program's textures")
         }
         Expr::Compose(_) => {
             let mut out = [R::ZERO; 4];
@@ -167,6 +183,8 @@ pub fn apply<R: Real>(expr: &Expr, ty: Type, args: &[&Value<R>]) -> Value<R> {
                 Unary::Sqrt => Float(v.map(R::sqrt), n as u8),
                 Unary::InverseSqrt => Float(v.map(|x| R::ONE / R::sqrt(x)), n as u8),
                 Unary::Exp2 => Float(v.map(R::exp2), n as u8),
+                // Exact in every precision: the integer below is representable.
+                Unary::Floor => Float(v.map(|x| R::of(x.to_f64().floor())), n as u8),
                 Unary::Length => Float(
                     [R::sqrt(dot(&v[..n], &v[..n])), R::ZERO, R::ZERO, R::ZERO],
                     1,
@@ -194,6 +212,21 @@ pub fn apply<R: Real>(expr: &Expr, ty: Type, args: &[&Value<R>]) -> Value<R> {
             other => unreachable!("select condition {other:?}"),
         },
     }
+}
+
+/// The texel nearest `coord`, with repeat wrapping: column
+/// `⌊u · width⌋ mod width`, row `⌊v · height⌋ mod height` (Vulkan's
+/// `NEAREST` filter and `REPEAT` address mode), the product rounded to `R`
+/// as the GPU's scaling to texel space is.
+pub fn sample<R: Real>(texture: &Texture, coord: [R; 2]) -> [R; 4] {
+    let index = |c: R, n: u32| {
+        let scaled = (c * R::of(f64::from(n))).to_f64().floor();
+        // Every IR value is finite, so the scaled coordinate is too.
+        scaled.rem_euclid(f64::from(n)) as u32
+    };
+    let i = index(coord[0], texture.width);
+    let j = index(coord[1], texture.height);
+    texture.texel(i, j).map(R::of)
 }
 
 fn dot<R: Real>(a: &[R], b: &[R]) -> R {

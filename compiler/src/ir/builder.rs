@@ -32,6 +32,7 @@ pub struct Builder {
     stages: Vec<Stage>,
     memo: HashMap<Expr, Handle>,
     fold: bool,
+    textures: Vec<super::Texture>,
 }
 
 impl Default for Builder {
@@ -48,7 +49,14 @@ impl Builder {
             stages: Vec::new(),
             memo: HashMap::new(),
             fold,
+            textures: Vec::new(),
         }
+    }
+
+    /// Declares a texture for [`Expr::Sample`] to index, returning its index.
+    pub fn texture(&mut self, texture: super::Texture) -> u16 {
+        self.textures.push(texture);
+        u16::try_from(self.textures.len() - 1).expect("textures fit in u16")
     }
 
     /// The type of a node built so far.
@@ -104,6 +112,7 @@ impl Builder {
         let mut program = Program {
             nodes: self.nodes,
             params,
+            textures: self.textures,
             position,
             color,
         };
@@ -115,7 +124,8 @@ impl Builder {
         let t = |h: &Handle| self.nodes[h.index()].ty;
         match expr {
             Expr::Const(c) => c.ty(),
-            Expr::Input(_) => Type::VEC3,
+            Expr::Input(input) => input.ty(),
+            Expr::Sample { .. } => Type::VEC4,
             Expr::Builtin(_) => Type::BOOL,
             Expr::Uniform(u) => u.ty(),
             Expr::Varying(h) => t(h),
@@ -158,6 +168,7 @@ impl Builder {
                 | Expr::Uniform(_)
                 | Expr::Const(_)
                 | Expr::Varying(_)
+                | Expr::Sample { .. }
         );
         if pure && !operands.is_empty() && operands.iter().all(|&h| self.as_const(h).is_some()) {
             return self.fold_const(expr);

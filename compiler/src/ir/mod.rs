@@ -222,6 +222,44 @@ pub enum Input {
     Position,
     /// Object-space normal, `vec3<f32>` at location 1.
     Normal,
+    /// Texture coordinate `(u, v)`, `vec2<f32>` at location 2.
+    TexCoord,
+}
+
+impl Input {
+    /// The attribute's type.
+    pub fn ty(self) -> Type {
+        match self {
+            Input::Position | Input::Normal => Type::VEC3,
+            Input::TexCoord => Type::Vector(2, Scalar::F32),
+        }
+    }
+}
+
+/// A texture a program samples: its binding and its texels.
+///
+/// Sampling is nearest with repeat wrapping: coordinate `(u, v)` reads
+/// texel `(⌊u · width⌋ mod width, ⌊v · height⌋ mod height)`, as Vulkan's
+/// `NEAREST` filter and `REPEAT` address mode define it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Texture {
+    /// Its name in the shaders (`diffuse_map`).
+    pub name: String,
+    /// Its binding in the textures' bind group.
+    pub binding: u32,
+    /// Width in texels.
+    pub width: u32,
+    /// Height in texels.
+    pub height: u32,
+    /// RGBA texels, row-major from row 0 (`v` in `[0, 1/height)`), exact spec values.
+    pub texels: Vec<[f64; 4]>,
+}
+
+impl Texture {
+    /// The texel at column `i`, row `j`.
+    pub fn texel(&self, i: u32, j: u32) -> [f64; 4] {
+        self.texels[j as usize * self.width as usize + i as usize]
+    }
 }
 
 /// A fragment-stage built-in value.
@@ -289,6 +327,8 @@ pub enum Unary {
     Normalize,
     /// `length(x)` of a vector: a scalar.
     Length,
+    /// `floor(x)`, component-wise: exact.
+    Floor,
 }
 
 /// Two-operand operations.
@@ -364,6 +404,14 @@ pub enum Expr {
     Binary(Binary, Handle, Handle),
     /// `clamp(x, lo, hi)`, all the same type.
     Clamp(Handle, Handle, Handle),
+    /// The RGBA texel of texture `texture` (an index into
+    /// [`Program::textures`]) at a `vec2` coordinate: nearest, repeating.
+    Sample {
+        /// The index into [`Program::textures`].
+        texture: u16,
+        /// The `vec2<f32>` texture coordinate.
+        coord: Handle,
+    },
     /// `condition ? accept : reject`, with a scalar `bool` condition.
     Select {
         /// The scalar condition.
@@ -380,7 +428,11 @@ impl Expr {
     pub fn operands(&self) -> Vec<Handle> {
         match *self {
             Expr::Const(_) | Expr::Input(_) | Expr::Builtin(_) | Expr::Uniform(_) => vec![],
-            Expr::Varying(h) | Expr::Splat(h, _) | Expr::Swizzle(h, _) | Expr::Unary(_, h) => {
+            Expr::Varying(h)
+            | Expr::Splat(h, _)
+            | Expr::Swizzle(h, _)
+            | Expr::Unary(_, h)
+            | Expr::Sample { coord: h, .. } => {
                 vec![h]
             }
             Expr::Compose(ref parts) => parts.clone(),
@@ -432,6 +484,9 @@ pub struct Program {
     pub nodes: Vec<Node>,
     /// The runtime parameters that [`Uniform::Param`] indexes, in uniform-block order.
     pub params: Vec<ParamDecl>,
+    /// The textures that [`Expr::Sample`] indexes, in binding order; each is
+    /// bound whether or not a live node samples it.
+    pub textures: Vec<Texture>,
     /// The clip-space position, `vec4<f32>`, vertex stage.
     pub position: Handle,
     /// The fragment colour, `vec4<f32>`.
@@ -526,9 +581,11 @@ impl Expr {
     pub fn remap(&mut self, mut f: impl FnMut(Handle) -> Handle) {
         match self {
             Expr::Const(_) | Expr::Input(_) | Expr::Builtin(_) | Expr::Uniform(_) => {}
-            Expr::Varying(h) | Expr::Splat(h, _) | Expr::Swizzle(h, _) | Expr::Unary(_, h) => {
-                *h = f(*h)
-            }
+            Expr::Varying(h)
+            | Expr::Splat(h, _)
+            | Expr::Swizzle(h, _)
+            | Expr::Unary(_, h)
+            | Expr::Sample { coord: h, .. } => *h = f(*h),
             Expr::Compose(parts) => parts.iter_mut().for_each(|h| *h = f(*h)),
             Expr::Binary(_, a, b) => {
                 *a = f(*a);

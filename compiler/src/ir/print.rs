@@ -38,6 +38,8 @@ fn op_name(expr: &Expr) -> String {
         Expr::Const(c) => format!("const {c}"),
         Expr::Input(Input::Position) => "input position".into(),
         Expr::Input(Input::Normal) => "input normal".into(),
+        Expr::Input(Input::TexCoord) => "input texcoord".into(),
+        Expr::Sample { texture, .. } => format!("sample texture{texture}"),
         Expr::Builtin(Builtin::FrontFacing) => "builtin front_facing".into(),
         Expr::Uniform(u) => match (u.name(), u) {
             (Some(name), _) => format!("uniform {name}"),
@@ -62,6 +64,7 @@ fn op_name(expr: &Expr) -> String {
             Unary::InverseSqrt => "inverse_sqrt",
             Unary::Exp2 => "exp2",
             Unary::Length => "length",
+            Unary::Floor => "floor",
         }
         .into(),
         Expr::Binary(op, _, _) => match op {
@@ -93,6 +96,13 @@ impl fmt::Display for Program {
         for (index, param) in self.params.iter().enumerate() {
             let ty = super::Type::float(param.width);
             writeln!(f, "param{index}: {ty} = {}", param.ident)?;
+        }
+        for (index, t) in self.textures.iter().enumerate() {
+            writeln!(
+                f,
+                "texture{index}: {}x{} @binding({}) = {}",
+                t.width, t.height, t.binding, t.name
+            )?;
         }
         for (i, node) in self.nodes.iter().enumerate() {
             let stage = match stages[i] {

@@ -9,6 +9,8 @@
 //!    except through a [`Expr::Varying`], and a varying's operand is not a
 //!    fragment value;
 //! 4. constants are finite and representable in f32;
+//! 5. a sample names a declared texture whose texels fill its size, at a
+//!    `vec2<f32>` coordinate;
 //!
 //! and that `position` is a vertex-stage (or constant) `vec4<f32>` and
 //! `color` a `vec4<f32>`.
@@ -61,7 +63,21 @@ impl Program {
                     }
                     c.ty()
                 }
-                Expr::Input(_) => Type::VEC3,
+                Expr::Input(input) => input.ty(),
+                Expr::Sample { texture, coord } => {
+                    match self.textures.get(*texture as usize) {
+                        Some(tex)
+                            if tex.width > 0
+                                && tex.height > 0
+                                && tex.texels.len() == tex.width as usize * tex.height as usize => {
+                        }
+                        _ => return fail(format!("texture {texture} is not declared whole")),
+                    }
+                    if t(coord) != Type::Vector(2, Scalar::F32) {
+                        return fail("sample needs a vec2<f32> coordinate".into());
+                    }
+                    Type::VEC4
+                }
                 Expr::Builtin(_) => Type::BOOL,
                 Expr::Uniform(u) => {
                     if let super::Uniform::Param { index, width } = *u {

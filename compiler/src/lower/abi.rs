@@ -7,7 +7,10 @@
 //! |---|---|---|
 //! | object-space position | vertex input, location 0 | `vec3<f32>` |
 //! | object-space normal | vertex input, location 1 | `vec3<f32>` |
+//! | texture coordinate (textured scenes) | vertex input, location 2 | `vec2<f32>` |
 //! | `Transforms` | `@group(0) @binding(0)`, uniform | struct below |
+//! | `texture_sampler` (textured scenes) | `@group(1) @binding(0)` | `sampler` (nearest, repeat) |
+//! | each texture map (textured scenes) | `@group(1) @binding(1..)` | `texture_2d<f32>` |
 //! | colour | fragment output, location 0 | `vec4<f32>` |
 //!
 //! `Transforms` (WGSL uniform layout, 176 bytes):
@@ -38,6 +41,24 @@ pub const NORMAL: &str = "normal";
 pub const POSITION_LOCATION: u32 = 0;
 /// The normal attribute's location.
 pub const NORMAL_LOCATION: u32 = 1;
+/// The texture-coordinate attribute's name.
+pub const TEXCOORD: &str = "texcoord";
+/// The texture-coordinate attribute's location (declared only by textured scenes).
+pub const TEXCOORD_LOCATION: u32 = 2;
+/// The bind group of the sampler and the textures.
+pub const TEXTURES_GROUP: u32 = 1;
+/// The sampler's binding in [`TEXTURES_GROUP`].
+pub const SAMPLER_BINDING: u32 = 0;
+/// The sampler's variable name.
+pub const SAMPLER_VAR: &str = "texture_sampler";
+/// The diffuse map's binding in [`TEXTURES_GROUP`].
+pub const DIFFUSE_MAP_BINDING: u32 = 1;
+/// The diffuse map's variable name.
+pub const DIFFUSE_MAP: &str = "diffuse_map";
+/// The specular map's binding in [`TEXTURES_GROUP`].
+pub const SPECULAR_MAP_BINDING: u32 = 2;
+/// The specular map's variable name.
+pub const SPECULAR_MAP: &str = "specular_map";
 /// The vertex output struct's name.
 pub const VERTEX_OUTPUT: &str = "VertexOutput";
 /// The clip-position member's name.
@@ -212,4 +233,62 @@ pub(super) fn add_uniforms(
         },
         Span::UNDEFINED,
     )
+}
+
+/// Declares the sampler and one `texture_2d<f32>` per texture (in order),
+/// or nothing for a program without textures.
+pub(super) fn add_textures(
+    module: &mut Module,
+    textures: &[crate::ir::Texture],
+) -> Option<(
+    Handle<naga::GlobalVariable>,
+    Vec<Handle<naga::GlobalVariable>>,
+)> {
+    if textures.is_empty() {
+        return None;
+    }
+    let resource = |module: &mut Module, name: &str, binding: u32, inner: TypeInner| {
+        let ty = module
+            .types
+            .insert(naga::Type { name: None, inner }, Span::UNDEFINED);
+        module.global_variables.append(
+            naga::GlobalVariable {
+                name: Some(name.into()),
+                space: naga::AddressSpace::Handle,
+                binding: Some(naga::ResourceBinding {
+                    group: TEXTURES_GROUP,
+                    binding,
+                }),
+                ty,
+                init: None,
+                memory_decorations: naga::MemoryDecorations::empty(),
+            },
+            Span::UNDEFINED,
+        )
+    };
+    let sampler = resource(
+        module,
+        SAMPLER_VAR,
+        SAMPLER_BINDING,
+        TypeInner::Sampler { comparison: false },
+    );
+    let images = textures
+        .iter()
+        .map(|t| {
+            resource(
+                module,
+                &t.name,
+                t.binding,
+                TypeInner::Image {
+                    dim: naga::ImageDimension::D2,
+                    arrayed: false,
+                    class: naga::ImageClass::Sampled {
+                        kind: naga::ScalarKind::Float,
+                        multi: false,
+                    },
+                },
+            )
+        })
+        .collect();
+    Some((sampler, images))
 }

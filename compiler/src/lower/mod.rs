@@ -120,6 +120,7 @@ fn build_module(program: &Program) -> Module {
     let types = Types::new(&mut module);
     let layout = abi::uniform_layout(&program.params);
     let transforms = abi::add_uniforms(&mut module, &layout, |ty| types.of(ty));
+    let textures = abi::add_textures(&mut module, &program.textures);
     let stages = program.stages();
     let varyings = program.varyings();
     let uses_facing = program.uses(&Expr::Builtin(Builtin::FrontFacing));
@@ -161,7 +162,7 @@ fn build_module(program: &Program) -> Module {
     );
 
     // Vertex entry point.
-    let mut vs = FunctionLowerer::new(program, &stages, &types, transforms);
+    let mut vs = FunctionLowerer::new(program, &stages, &types, transforms, textures.clone());
     vs.function.arguments = vec![
         FunctionArgument {
             name: Some(abi::POSITION.into()),
@@ -174,6 +175,14 @@ fn build_module(program: &Program) -> Module {
             binding: Some(abi::attribute_binding(abi::NORMAL_LOCATION)),
         },
     ];
+    // Textured scenes only: one vertex layout still serves every untextured spec.
+    if program.uses(&Expr::Input(Input::TexCoord)) {
+        vs.function.arguments.push(FunctionArgument {
+            name: Some(abi::TEXCOORD.into()),
+            ty: types.vectors[0],
+            binding: Some(abi::attribute_binding(abi::TEXCOORD_LOCATION)),
+        });
+    }
     let mut roots = vec![program.position];
     roots.extend(varyings.iter().map(|&v| match program.node(v).expr {
         Expr::Varying(inner) => inner,
@@ -196,7 +205,7 @@ fn build_module(program: &Program) -> Module {
     );
 
     // Fragment entry point: each varying, then front_facing when used.
-    let mut fs = FunctionLowerer::new(program, &stages, &types, transforms);
+    let mut fs = FunctionLowerer::new(program, &stages, &types, transforms, textures);
     for (location, &v) in varyings.iter().enumerate() {
         let index = fs.function.arguments.len() as u32;
         fs.function.arguments.push(FunctionArgument {
@@ -260,6 +269,11 @@ struct FunctionLowerer<'a> {
     values: Vec<Option<Handle<Expression>>>,
     facing: Option<u32>,
     global: Option<Handle<Expression>>,
+    /// The sampler and the textures' globals, for a textured program.
+    textures: Option<(
+        Handle<naga::GlobalVariable>,
+        Vec<Handle<naga::GlobalVariable>>,
+    )>,
 }
 
 impl<'a> FunctionLowerer<'a> {
@@ -268,6 +282,10 @@ impl<'a> FunctionLowerer<'a> {
         stages: &'a [Stage],
         types: &'a Types,
         transforms: Handle<naga::GlobalVariable>,
+        textures: Option<(
+            Handle<naga::GlobalVariable>,
+            Vec<Handle<naga::GlobalVariable>>,
+        )>,
     ) -> Self {
         let function = Function::default();
         let mut emitter = Emitter::default();
@@ -282,6 +300,7 @@ impl<'a> FunctionLowerer<'a> {
             values: vec![None; program.nodes.len()],
             facing: None,
             global: None,
+            textures,
         }
     }
 
@@ -372,6 +391,26 @@ impl<'a> FunctionLowerer<'a> {
             Expr::Const(c) => self.literal(c),
             Expr::Input(Input::Position) => self.pre_emitted(Expression::FunctionArgument(0)),
             Expr::Input(Input::Normal) => self.pre_emitted(Expression::FunctionArgument(1)),
+            Expr::Input(Input::TexCoord) => self.pre_emitted(Expression::FunctionArgument(2)),
+            Expr::Sample { texture, coord } => {
+                let coordinate = v(coord);
+                let (sampler, images) = self.textures.clone().expect("textures declared");
+                let image = self.pre_emitted(Expression::GlobalVariable(images[texture as usize]));
+                let sampler = self.pre_emitted(Expression::GlobalVariable(sampler));
+                // Level 0 explicitly: the textures have one level, and an
+                // explicit level needs no derivatives (any stage, any control flow).
+                self.emitted(Expression::ImageSample {
+                    image,
+                    sampler,
+                    gather: None,
+                    coordinate,
+                    array_index: None,
+                    offset: None,
+                    level: naga::SampleLevel::Zero,
+                    depth_ref: None,
+                    clamp_to_edge: false,
+                })
+            }
             Expr::Builtin(Builtin::FrontFacing) => {
                 let index = self.facing.expect("front_facing argument declared");
                 self.pre_emitted(Expression::FunctionArgument(index))
@@ -438,6 +477,7 @@ impl<'a> FunctionLowerer<'a> {
                     Unary::InverseSqrt => MathFunction::InverseSqrt,
                     Unary::Exp2 => MathFunction::Exp2,
                     Unary::Length => MathFunction::Length,
+                    Unary::Floor => MathFunction::Floor,
                 };
                 self.emitted(Expression::Math {
                     fun,

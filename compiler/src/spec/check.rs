@@ -44,6 +44,13 @@ pub(crate) struct Source<'a> {
 ///    can normalise: some component non-zero in `f32`.
 /// 6. A directional light (`position.w == 0`) has an `xyz` that the shaders can
 ///    normalise, on the same terms.
+/// 7. Each texture map's width and height are powers of two from 1 to
+///    [`MAX_TEXTURE_SIZE`](super::MAX_TEXTURE_SIZE) (so that the shaders'
+///    texel-centre coordinates are exact), its colours' components are
+///    in [0, 1] (as an image's are: this also keeps every modulated term
+///    finite), a `Texels(...)` map has `width × height` texels, and a scene
+///    with a map is shaded `PerFragment` (the maps modulate the material
+///    inside the sum, per fragment).
 pub fn check(scene: &Scene) -> Result<(), SpecError> {
     check_source(scene, None)
 }
@@ -109,6 +116,7 @@ pub(crate) fn check_source(scene: &Scene, source: Option<&Source<'_>>) -> Result
     }
 
     checker.model_view(&scene.model_view)?;
+    checker.textures(scene)?;
 
     for (index, light) in scene.lights.iter().enumerate() {
         if light.is_spot() && !normalisable(&light.spot_direction) {
@@ -236,6 +244,72 @@ impl Checker<'_> {
                 format!("{path} is {}, out of range", number(value)),
                 allowed.allowed(),
             ));
+        }
+        Ok(())
+    }
+
+    fn textures(&self, scene: &Scene) -> Result<(), SpecError> {
+        use super::Texture;
+        let maps = [
+            ("textures.diffuse", scene.textures.diffuse.as_ref()),
+            ("textures.specular", scene.textures.specular.as_ref()),
+        ];
+        for (name, texture) in maps {
+            let Some(texture) = texture else { continue };
+            let size = texture.size();
+            for (k, &n) in size.iter().enumerate() {
+                self.number(
+                    &format!("{name}.size[{k}]"),
+                    f64::from(n),
+                    Allowed::TextureSize,
+                )?;
+            }
+            let texel = |path: String, colour: &[f64; 4]| -> Result<(), SpecError> {
+                for (c, &x) in colour.iter().enumerate() {
+                    self.number(&format!("{path}[{c}]"), x, Allowed::Unit)?;
+                }
+                Ok(())
+            };
+            match texture {
+                Texture::Checker { a, b, .. } => {
+                    texel(format!("{name}.a"), a)?;
+                    texel(format!("{name}.b"), b)?;
+                }
+                Texture::Gradient { from, to, .. } => {
+                    texel(format!("{name}.from"), from)?;
+                    texel(format!("{name}.to"), to)?;
+                }
+                Texture::Texels { texels, .. } => {
+                    let expected = size[0] as usize * size[1] as usize;
+                    if texels.len() != expected {
+                        let field = format!("{name}.texels");
+                        return Err(self.error(
+                            Kind::TexelCount,
+                            &field,
+                            &field,
+                            format!(
+                                "{field} has {} texels, but a {} × {} texture has {expected}",
+                                texels.len(),
+                                size[0],
+                                size[1]
+                            ),
+                            "exactly width × height colours, row by row",
+                        ));
+                    }
+                    for (k, colour) in texels.iter().enumerate() {
+                        texel(format!("{name}.texels[{k}]"), colour)?;
+                    }
+                }
+            }
+            if scene.shading != super::Shading::PerFragment {
+                return Err(self.error(
+                    Kind::TextureNeedsPerFragment,
+                    name,
+                    name,
+                    format!("{name} needs `shading: PerFragment`; this scene is shaded PerVertex"),
+                    "texture maps with `shading: PerFragment`: they modulate the material per fragment",
+                ));
+            }
         }
         Ok(())
     }

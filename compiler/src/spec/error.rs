@@ -45,6 +45,12 @@ pub enum SpecErrorKind {
     ZeroDirection,
     /// A `dynamic` entry that names no parameter of this scene.
     UnknownParam,
+    /// A required field left out (a texture pattern's fields are required).
+    MissingField,
+    /// A `Texels(...)` texture whose number of texels is not `width × height`.
+    TexelCount,
+    /// A texture map in a scene that is not shaded per fragment.
+    TextureNeedsPerFragment,
 }
 
 /// The source line shown under a diagnostic, and where the caret goes on it.

@@ -16,7 +16,7 @@ pub use check::check;
 pub use error::{SpecError, SpecErrorKind};
 pub use param::{LightField, MaterialField, Param, Side};
 pub use parse::{load, parse};
-pub use raw::{RawLight, RawMaterial, RawScene};
+pub use raw::{RawLight, RawMaterial, RawScene, RawTextures};
 
 /// How often the lighting equation is evaluated.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Deserialize)]
@@ -185,6 +185,102 @@ pub struct Scene {
     /// The runtime parameters, sorted and without repeats: these fields
     /// become uniforms, and the values above are their initial values.
     pub dynamic: Vec<Param>,
+    /// The texture maps; none by default.
+    pub textures: Textures,
+}
+
+/// The texture maps that modulate the material (`textures: (...)`), each
+/// optional. A scene with none compiles exactly as it would without the field.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Textures {
+    /// The diffuse ("decal") map: its RGB modulates `a_cm` and `d_cm`, its
+    /// alpha the material's alpha.
+    pub diffuse: Option<Texture>,
+    /// The specular map: its RGB modulates `s_cm`.
+    pub specular: Option<Texture>,
+}
+
+impl Textures {
+    /// Whether the scene has any map.
+    pub fn any(&self) -> bool {
+        self.diffuse.is_some() || self.specular.is_some()
+    }
+}
+
+/// The largest width or height of a texture, in texels.
+pub const MAX_TEXTURE_SIZE: u32 = 256;
+
+/// A texture's texels, described in the spec: a procedural pattern or the
+/// texels themselves. Texel `(i, j)` is column `i` (along `u`) of row `j`
+/// (along `v`); row 0 is at `v` in `[0, 1/height)`.
+#[derive(Clone, Debug, PartialEq, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum Texture {
+    /// A checkerboard of single texels: texel `(i, j)` is `a` when `i + j`
+    /// is even, else `b`.
+    Checker {
+        /// `(width, height)` in texels.
+        size: [u32; 2],
+        /// The colour of texel (0, 0).
+        a: [f64; 4],
+        /// The other colour.
+        b: [f64; 4],
+    },
+    /// A ramp along `u`: texel `(i, j)` is `from + (to − from) · i / (width − 1)`
+    /// (`from` when the width is 1), the same in every row.
+    Gradient {
+        /// `(width, height)` in texels.
+        size: [u32; 2],
+        /// The colour of column 0.
+        from: [f64; 4],
+        /// The colour of the last column.
+        to: [f64; 4],
+    },
+    /// The texels themselves, row by row from row 0: `width × height` colours.
+    Texels {
+        /// `(width, height)` in texels.
+        size: [u32; 2],
+        /// The colours, `texels[j * width + i]` for texel `(i, j)`.
+        texels: Vec<[f64; 4]>,
+    },
+}
+
+impl Texture {
+    /// `(width, height)` in texels.
+    pub fn size(&self) -> [u32; 2] {
+        match *self {
+            Texture::Checker { size, .. }
+            | Texture::Gradient { size, .. }
+            | Texture::Texels { size, .. } => size,
+        }
+    }
+
+    /// Every texel, row-major from row 0 (`width × height` of them).
+    pub fn texels(&self) -> Vec<[f64; 4]> {
+        let [width, height] = self.size().map(|n| n as usize);
+        match self {
+            Texture::Texels { texels, .. } => texels.clone(),
+            Texture::Checker { a, b, .. } => (0..width * height)
+                .map(|k| {
+                    if (k % width + k / width) % 2 == 0 {
+                        *a
+                    } else {
+                        *b
+                    }
+                })
+                .collect(),
+            Texture::Gradient { from, to, .. } => (0..width * height)
+                .map(|k| {
+                    let t = if width == 1 {
+                        0.0
+                    } else {
+                        (k % width) as f64 / (width - 1) as f64
+                    };
+                    std::array::from_fn(|c| from[c] + (to[c] - from[c]) * t)
+                })
+                .collect(),
+        }
+    }
 }
 
 /// The most lights one scene may have.
@@ -218,6 +314,7 @@ impl Default for Scene {
             back: None,
             lights: vec![Light::gl_default(0)],
             dynamic: Vec::new(),
+            textures: Textures::default(),
         }
     }
 }

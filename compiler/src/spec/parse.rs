@@ -89,6 +89,12 @@ fn resolve(raw: RawScene) -> Scene {
         front: raw.front.map_or_else(Material::default, material),
         back: raw.back.map(material),
         dynamic: Vec::new(),
+        textures: raw
+            .textures
+            .map_or_else(Default::default, |t| super::Textures {
+                diffuse: t.diffuse,
+                specular: t.specular,
+            }),
         lights: match raw.lights {
             Some(lights) => lights
                 .into_iter()
@@ -355,6 +361,28 @@ fn from_ron(err: &SpannedError, text: &str, locations: &Locations, file_name: &s
                 .in_field(field.clone())
                 .allowing(one_of(expected))
         }
+        RonError::MissingStructField { field: name, .. } => {
+            // Only a texture pattern's fields are required.
+            let owner = field.clone().unwrap_or_default();
+            let owner_shape = schema::shape_of(&owner).unwrap_or(Shape::Scene);
+            let subject = if owner.is_empty() { "the scene".to_owned() } else { owner.clone() };
+            SpecError::new(Kind::MissingField, file_name, format!("{subject} is missing its field `{name}`"))
+                .at(text, locations.span_of(&owner).unwrap_or_else(|| culprit.clone()))
+                .in_field(Some(owner.as_str()))
+                .allowing(owner_shape.allowed())
+        }
+        RonError::IntegerOutOfBounds if matches!(shape, Some(Shape::Number { .. })) => {
+            // A negative texture size, read as an unsigned integer.
+            let range = match shape {
+                Some(Shape::Number { range }) => range,
+                _ => schema::Range::Any,
+            };
+            let subject = path.as_deref().unwrap_or("the value");
+            SpecError::new(Kind::OutOfRange, file_name, format!("{subject} is {found}, out of range"))
+                .at(text, value_span(path.as_deref()))
+                .in_field(field.clone())
+                .allowing(range.allowed())
+        }
         RonError::DuplicateStructField { field: name, .. } => {
             SpecError::new(Kind::DuplicateField, file_name, format!("field `{name}` is given twice"))
                 .at(text, culprit.clone())
@@ -546,6 +574,19 @@ mod tests {
             ("Scene(front: (zzz: 1))", "front"),
             ("Scene(back: (zzz: 1))", "back"),
             ("Scene(lights: [(zzz: 1)])", "lights[0]"),
+            ("Scene(textures: (zzz: 1))", "textures"),
+            (
+                "Scene(textures: (diffuse: Checker(zzz: 1)))",
+                "textures.diffuse",
+            ),
+            (
+                "Scene(textures: (diffuse: Gradient(zzz: 1)))",
+                "textures.diffuse",
+            ),
+            (
+                "Scene(textures: (diffuse: Texels(zzz: 1)))",
+                "textures.diffuse",
+            ),
         ] {
             let err = options.from_str::<RawScene>(text).err();
             let Some(RonError::NoSuchStructField { expected, .. }) = err.map(|err| err.code) else {

@@ -35,6 +35,18 @@ pub struct RawScene {
     pub lights: Option<Vec<RawLight>>,
     /// Field paths of the runtime parameters.
     pub dynamic: Option<Vec<String>>,
+    /// The texture maps.
+    pub textures: Option<RawTextures>,
+}
+
+/// The texture maps as written.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(rename = "Textures", deny_unknown_fields)]
+pub struct RawTextures {
+    /// The diffuse map.
+    pub diffuse: Option<super::Texture>,
+    /// The specular map.
+    pub specular: Option<super::Texture>,
 }
 
 /// A material as written.

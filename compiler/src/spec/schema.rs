@@ -36,6 +36,16 @@ pub(crate) enum Shape {
     Params,
     /// One element of `dynamic`.
     ParamPath,
+    /// `textures`: the texture maps.
+    Textures,
+    /// One texture map: `Checker(...)`, `Gradient(...)` or `Texels(...)`.
+    Texture,
+    /// A texture's `(width, height)`.
+    TextureSize,
+    /// A texel colour, each component in [0, 1].
+    Texel,
+    /// A texture's list of texels.
+    Texels,
     /// One number; `range` says which values are allowed.
     Number { range: Range },
 }
@@ -51,6 +61,10 @@ pub(crate) enum Range {
     Cutoff,
     /// Attenuations: 0 or more.
     NonNegative,
+    /// Texel components: [0, 1].
+    Unit,
+    /// A texture's width or height: a power of two from 1 to `MAX_TEXTURE_SIZE`.
+    TextureSize,
 }
 
 impl Range {
@@ -61,6 +75,8 @@ impl Range {
             Range::Exponent => "0 to 128 inclusive",
             Range::Cutoff => "0 to 90 inclusive, or exactly 180 (no spotlight)",
             Range::NonNegative => "0 or more",
+            Range::Unit => "0 to 1 inclusive",
+            Range::TextureSize => "a power of two from 1 to 256 (MAX_TEXTURE_SIZE)",
         }
     }
 
@@ -71,6 +87,12 @@ impl Range {
             Range::Exponent => (0.0..=128.0).contains(&value),
             Range::Cutoff => (0.0..=90.0).contains(&value) || value == 180.0,
             Range::NonNegative => value >= 0.0,
+            Range::Unit => (0.0..=1.0).contains(&value),
+            Range::TextureSize => {
+                (1.0..=f64::from(super::MAX_TEXTURE_SIZE)).contains(&value)
+                    && (value as u32).is_power_of_two()
+                    && value.fract() == 0.0
+            }
         }
     }
 }
@@ -79,7 +101,10 @@ impl Shape {
     /// How many elements a tuple of this shape has.
     pub(crate) fn len(self) -> Option<usize> {
         match self {
-            Shape::Colour | Shape::Position | Shape::Matrix | Shape::Column => Some(4),
+            Shape::Colour | Shape::Texel | Shape::Position | Shape::Matrix | Shape::Column => {
+                Some(4)
+            }
+            Shape::TextureSize => Some(2),
             Shape::Direction => Some(3),
             _ => None,
         }
@@ -103,6 +128,11 @@ impl Shape {
             Shape::Column => "a matrix column",
             Shape::Params => "a list of parameter paths",
             Shape::ParamPath => "a parameter path",
+            Shape::Textures => "a set of texture maps",
+            Shape::Texture => "a texture",
+            Shape::TextureSize => "a texture size",
+            Shape::Texel => "a texel colour",
+            Shape::Texels => "a list of texel colours",
             Shape::Number { .. } => "a number",
         }
     }
@@ -126,6 +156,11 @@ impl Shape {
             Shape::Column => "4 numbers `(a, b, c, d)`".into(),
             Shape::Params => "a list of field paths `[\"lights[0].position\", \"front.shininess\"]`".into(),
             Shape::ParamPath => format!("a string naming {}", super::param::ALLOWED_PATHS),
+            Shape::Textures => "texture maps `(diffuse: ..., specular: ...)`".into(),
+            Shape::Texture => "`Checker(size: (w, h), a: colour, b: colour)`, `Gradient(size: (w, h), from: colour, to: colour)` or `Texels(size: (w, h), texels: [colour, ...])`".into(),
+            Shape::TextureSize => "2 whole numbers `(width, height)`, each a power of two from 1 to 256".into(),
+            Shape::Texel => "4 numbers `(r, g, b, a)`, each from 0 to 1".into(),
+            Shape::Texels => "a list of `width × height` colours `[(r, g, b, a), ...]`, row by row".into(),
             Shape::Number { range: Range::Any } => "a number, such as `1.0`".into(),
             Shape::Number { range } => format!("a number, {}", range.allowed()),
         }
@@ -191,8 +226,21 @@ fn child(shape: Shape, step: Step<'_>) -> Option<Shape> {
             "back" => Material { none: true },
             "lights" => Lights,
             "dynamic" => Params,
+            "textures" => Textures,
             _ => return None,
         },
+        (Textures, Step::Field("diffuse" | "specular")) => Texture,
+        (Texture, Step::Field(name)) => match name {
+            "size" => TextureSize,
+            "a" | "b" | "from" | "to" => Texel,
+            "texels" => Texels,
+            _ => return None,
+        },
+        (Texels, Step::Index(_)) => Texel,
+        (TextureSize, Step::Index(i)) if i < 2 => Number {
+            range: Range::TextureSize,
+        },
+        (Texel, Step::Index(i)) if i < 4 => Number { range: Range::Unit },
         (Material { .. }, Step::Field(name)) => match name {
             "ambient" | "diffuse" | "specular" | "emission" => Colour,
             "shininess" => Number {
