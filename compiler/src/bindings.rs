@@ -104,16 +104,29 @@ fn textures(out: &mut Out, compiled: &Compiled) {
     if textures.is_empty() {
         return;
     }
+    if uses_tangent(compiled) {
+        out.doc(
+            0,
+            "The tangent's location (`vec4<f32>`: object-space tangent along `+u`, and in `w`\nthe bitangent's sign, `B = w (N × T)`), after the texture coordinate in the\nsecond vertex buffer.",
+        );
+        out.line(
+            0,
+            &format!(
+                "pub const TANGENT_LOCATION: u32 = {};",
+                abi::TANGENT_LOCATION
+            ),
+        );
+    }
     let items = [
         (
-            "The texture coordinate's location (`vec2<f32>`), read from a second vertex\nbuffer of `[f32; 2]` (or any buffer: the shaders fix only the location).",
+            "The texture coordinate's location (`vec2<f32>`), read from a second vertex\nbuffer (or any buffer: the shaders fix only the locations).",
             "TEXCOORD_LOCATION: u32",
             abi::TEXCOORD_LOCATION.to_string(),
         ),
         (
-            "The byte stride of one texture coordinate, `[f32; 2]`.",
-            "TEXCOORD_STRIDE: u64",
-            "8".to_string(),
+            "The byte stride of the second vertex buffer: `[f32; 2]` texture coordinates,\nfollowed by `[f32; 4]` tangents when the shaders read them.",
+            "SURFACE_STRIDE: u64",
+            if uses_tangent(compiled) { "24" } else { "8" }.to_string(),
         ),
         (
             "The bind group of the sampler and the textures.",
@@ -164,38 +177,59 @@ fn textures(out: &mut Out, compiled: &Compiled) {
     out.blank();
 }
 
+/// Whether the shaders read the tangent attribute (a normal map).
+fn uses_tangent(compiled: &Compiled) -> bool {
+    compiled
+        .program()
+        .uses(&crate::ir::Expr::Input(crate::ir::Input::Tangent))
+}
+
 /// The wgpu layouts of a textured scene's second vertex buffer and texture group.
 fn wgpu_texture_items(out: &mut Out, compiled: &Compiled) {
     let textures = &compiled.program().textures;
     if textures.is_empty() {
         return;
     }
+    let tangent = uses_tangent(compiled);
     out.blank();
     out.doc(
         0,
-        "The texture-coordinate buffer's layout: one `Float32x2` at [`TEXCOORD_LOCATION`].",
+        if tangent {
+            "The second vertex buffer's attributes: `Float32x2` at [`TEXCOORD_LOCATION`],\nthen `Float32x4` at [`TANGENT_LOCATION`]."
+        } else {
+            "The second vertex buffer's attribute: `Float32x2` at [`TEXCOORD_LOCATION`]."
+        },
     );
+    let n = if tangent { 2 } else { 1 };
     out.line(
         0,
-        "pub const TEXCOORD_ATTRIBUTES: [wgpu::VertexAttribute; 1] = [wgpu::VertexAttribute {",
+        &format!("pub const SURFACE_ATTRIBUTES: [wgpu::VertexAttribute; {n}] = ["),
     );
-    out.line(1, "format: wgpu::VertexFormat::Float32x2,");
-    out.line(1, "offset: 0,");
-    out.line(1, "shader_location: TEXCOORD_LOCATION,");
-    out.line(0, "}];");
+    let mut attributes = vec![("Float32x2", 0, "TEXCOORD_LOCATION")];
+    if tangent {
+        attributes.push(("Float32x4", 8, "TANGENT_LOCATION"));
+    }
+    for (format, offset, location) in attributes {
+        out.line(1, "wgpu::VertexAttribute {");
+        out.line(2, &format!("format: wgpu::VertexFormat::{format},"));
+        out.line(2, &format!("offset: {offset},"));
+        out.line(2, &format!("shader_location: {location},"));
+        out.line(1, "},");
+    }
+    out.line(0, "];");
     out.blank();
     out.doc(
         0,
-        "A second vertex buffer of `[f32; 2]` texture coordinates (stride 8).",
+        "The second vertex buffer: per vertex, the texture coordinate (and the tangent,\nwhen the shaders read it), stride [`SURFACE_STRIDE`].",
     );
     out.line(
         0,
-        "pub const fn texcoord_buffer_layout() -> wgpu::VertexBufferLayout<'static> {",
+        "pub const fn surface_buffer_layout() -> wgpu::VertexBufferLayout<'static> {",
     );
     out.line(1, "wgpu::VertexBufferLayout {");
-    out.line(2, "array_stride: TEXCOORD_STRIDE,");
+    out.line(2, "array_stride: SURFACE_STRIDE,");
     out.line(2, "step_mode: wgpu::VertexStepMode::Vertex,");
-    out.line(2, "attributes: &TEXCOORD_ATTRIBUTES,");
+    out.line(2, "attributes: &SURFACE_ATTRIBUTES,");
     out.line(1, "}");
     out.line(0, "}");
     out.blank();

@@ -72,10 +72,23 @@ pub struct Sample {
 
 /// The texture-space attributes at a sample, for textured scenes
 /// (`docs/abi.md`: the vertex input at location 2).
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Surface {
     /// The texture coordinate `(u, v)`.
     pub texcoord: [f64; 2],
+    /// The object-space tangent (along `+u`) and, in `w`, the bitangent's
+    /// sign: `B = w · (N × T)` (location 3).
+    pub tangent: [f64; 4],
+}
+
+impl Default for Surface {
+    /// `(u, v) = (0, 0)`, tangent `+x` with a right-handed frame (`w = 1`).
+    fn default() -> Self {
+        Surface {
+            texcoord: [0.0; 2],
+            tangent: [1.0, 0.0, 0.0, 1.0],
+        }
+    }
 }
 
 /// Compilation options.
@@ -265,6 +278,7 @@ impl Compiled {
                     position: sample.position,
                     normal: sample.normal,
                     texcoord: surface.texcoord,
+                    tangent: surface.tangent,
                     front_facing,
                     uniforms: uniforms.clone(),
                 };
@@ -275,6 +289,7 @@ impl Compiled {
                     position: sample.position.map(|x| x as f32),
                     normal: sample.normal.map(|x| x as f32),
                     texcoord: surface.texcoord.map(|x| x as f32),
+                    tangent: surface.tangent.map(|x| x as f32),
                     front_facing,
                     uniforms: uniforms.to::<f32>(),
                 };

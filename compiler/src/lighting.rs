@@ -117,6 +117,11 @@ fn declare_textures(b: &mut Builder, scene: &Scene) -> Maps {
             abi::SPECULAR_MAP,
             abi::SPECULAR_MAP_BINDING,
         ),
+        normal: declare(
+            textures.normal.as_ref(),
+            abi::NORMAL_MAP,
+            abi::NORMAL_MAP_BINDING,
+        ),
     }
 }
 
@@ -126,6 +131,7 @@ fn declare_textures(b: &mut Builder, scene: &Scene) -> Maps {
 struct Maps {
     diffuse: Option<(u16, [u32; 2])>,
     specular: Option<(u16, [u32; 2])>,
+    normal: Option<(u16, [u32; 2])>,
 }
 
 struct Lighting<'a> {
@@ -274,6 +280,9 @@ impl Lighting<'_> {
                 if !self.fast {
                     n = normalize(&mut self.b, n, false);
                 }
+                if let Some(map) = self.maps.normal {
+                    n = self.normal_mapped(n, model_view, map);
+                }
                 if two_side {
                     // One evaluation with the face's normal and material, not two.
                     let use_front = self.use_front();
@@ -325,6 +334,55 @@ impl Lighting<'_> {
             m.specular = modulate(&mut self.b, m.specular, rgb);
         }
         m
+    }
+
+    /// The normal-mapped normal: the map's texel `c` encodes the
+    /// tangent-space normal `t = 2 c.rgb − 1`, and
+    /// `n′ = normalize(t.x T̂ + t.y B + t.z N̂)` with `N̂` the interpolated
+    /// normal and `T̂` the interpolated eye-space tangent, each normalised,
+    /// and `B = w (N̂ × T̂)` (MikkTSpace's and glTF's bitangent, `w` the
+    /// tangent's sign). The tangent reaches eye space through the
+    /// model-view (it lies in the surface, as positions do), so it stays
+    /// perpendicular to the normal, which the normal matrix carries.
+    fn normal_mapped(&mut self, n: Handle, model_view: Handle, map: (u16, [u32; 2])) -> Handle {
+        let fast = self.fast;
+        let b = &mut self.b;
+        let tangent = b.push(Expr::Input(Input::Tangent));
+        let direction = b.swizzle(tangent, &[0, 1, 2]);
+        let zero = b.scalar(0.0);
+        let direction = b.compose(&[direction, zero]);
+        let eye_tangent = b.mul(model_view, direction);
+        let eye_tangent = b.swizzle(eye_tangent, &[0, 1, 2]);
+        let sign = b.swizzle(tangent, &[3]);
+        let frame = b.compose(&[eye_tangent, sign]);
+        let frame = b.push(Expr::Varying(frame));
+        let t = b.swizzle(frame, &[0, 1, 2]);
+        let t = normalize(b, t, fast);
+        let sign = b.swizzle(frame, &[3]);
+        // The exact tier has normalised n already; the Fast tier has not.
+        let n = if fast { normalize(b, n, true) } else { n };
+        let across = cross(b, n, t);
+        let bitangent = b.mul(across, sign);
+        let texcoord = self.b.push(Expr::Input(Input::TexCoord));
+        let uv = self.b.push(Expr::Varying(texcoord));
+        let texel = self.sample(map, uv);
+        let b = &mut self.b;
+        let rgb = b.swizzle(texel, &[0, 1, 2]);
+        let two = b.scalar(2.0);
+        let one = b.vec3([1.0; 3]);
+        let scaled = b.mul(rgb, two);
+        let encoded = b.sub(scaled, one);
+        let (x, y, z) = (
+            b.swizzle(encoded, &[0]),
+            b.swizzle(encoded, &[1]),
+            b.swizzle(encoded, &[2]),
+        );
+        let along_t = b.mul(t, x);
+        let along_b = b.mul(bitangent, y);
+        let along_n = b.mul(n, z);
+        let sum = b.add(along_t, along_b);
+        let sum = b.add(sum, along_n);
+        normalize(b, sum, fast)
     }
 
     /// The texel of `texture` nearest `uv`, sampled at its centre:
@@ -636,6 +694,17 @@ fn normalization(b: &mut Builder, s: Term) -> Handle {
     let eight = k(b, 8.0);
     let denominator = b.mul(eight, difference);
     b.div(one, denominator)
+}
+
+/// `a × b` of two `vec3`s: `a.yzx * b.zxy − a.zxy * b.yzx`.
+fn cross(b: &mut Builder, x: Handle, y: Handle) -> Handle {
+    let x_yzx = b.swizzle(x, &[1, 2, 0]);
+    let y_zxy = b.swizzle(y, &[2, 0, 1]);
+    let x_zxy = b.swizzle(x, &[2, 0, 1]);
+    let y_yzx = b.swizzle(y, &[1, 2, 0]);
+    let p = b.mul(x_yzx, y_zxy);
+    let q = b.mul(x_zxy, y_yzx);
+    b.sub(p, q)
 }
 
 /// `x^s` for `x ≥ 0`, by the tier's method.

@@ -527,7 +527,7 @@ fn run(command: Command) -> Result<(), Failure> {
                         compiled.scene(),
                         sample.position,
                         sample.normal,
-                        surface.texcoord,
+                        surface,
                         face,
                     ),
                 };

@@ -46,7 +46,7 @@ const MIN_ATTENUATION_DENOMINATOR: f64 = f32::MIN_POSITIVE as f64;
 /// `separate_specular`, the clamped primary plus the clamped specular sum,
 /// clamped again), and the material's diffuse alpha clamped to [0, 1].
 pub fn shade(scene: &Scene, position: [f64; 3], normal: [f64; 3], face: Face) -> [f64; 4] {
-    shade_textured(scene, position, normal, [0.0, 0.0], face)
+    shade_textured(scene, position, normal, &crate::Surface::default(), face)
 }
 
 /// [`shade`] at a texture coordinate: the texture maps modulate the
@@ -54,14 +54,21 @@ pub fn shade(scene: &Scene, position: [f64; 3], normal: [f64; 3], face: Face) ->
 /// `d_cm` (RGB) and the clamped alpha; the specular map's `T_s` multiplies
 /// `s_cm`. A texel is the one nearest the coordinate, repeating: column
 /// `⌊u · width⌋ mod width`, row `⌊v · height⌋ mod height`.
+///
+/// A normal map replaces the (renormalised) normal `N̂` before the face
+/// is chosen: with the eye-space tangent `T = MV₃ₓ₃ · t_obj` normalised to
+/// `T̂`, the bitangent `B = w (N̂ × T̂)` (`w` the tangent's fourth
+/// component) and the texel's tangent-space normal `t = 2 rgb − 1`,
+/// `n′ = normalize(t.x T̂ + t.y B + t.z N̂)`.
 pub fn shade_textured(
     scene: &Scene,
     position: [f64; 3],
     normal: [f64; 3],
-    texcoord: [f64; 2],
+    surface: &crate::Surface,
     face: Face,
 ) -> [f64; 4] {
     let mv = &scene.model_view;
+    let texcoord = surface.texcoord;
 
     // The eye-space vertex V = (MV · (p, 1)).xyz; MV is affine, so w stays 1.
     let v = transform_point(mv, position);
@@ -71,6 +78,16 @@ pub fn shade_textured(
     let mut n = mul3(&inverse_transpose3(mv), normal);
     if scene.normalize || scene.shading == Shading::PerFragment {
         n = safe_normalize(n);
+    }
+    if let Some(map) = &scene.textures.normal {
+        let [tx, ty, tz, w] = surface.tangent;
+        // The tangent lies in the surface: the model-view carries it.
+        let columns = [0, 1, 2].map(|c| [mv[c][0], mv[c][1], mv[c][2]]);
+        let t_hat = safe_normalize(mul3(&columns, [tx, ty, tz]));
+        let b = scale(w, cross(n, t_hat));
+        let c = texel(map, texcoord);
+        let t = [0, 1, 2].map(|k| 2.0 * c[k] - 1.0);
+        n = safe_normalize(add(add(scale(t[0], t_hat), scale(t[1], b)), scale(t[2], n)));
     }
 
     // Two-sided lighting lights back faces with the back material and −n;

@@ -27,8 +27,9 @@ pub fn parse(text: &str, file: &str) -> Result<Vec<Sample>, SamplesError> {
 }
 
 /// Parses a samples file for a textured scene: each line is six numbers,
-/// or eight with the texture coordinate, `px,py,pz,nx,ny,nz,u,v` (six
-/// give `u = v = 0`).
+/// eight with the texture coordinate, `px,py,pz,nx,ny,nz,u,v` (six give
+/// `u = v = 0`), or twelve with the tangent too,
+/// `px,py,pz,nx,ny,nz,u,v,tx,ty,tz,tw` (fewer give [`Surface::default`]'s).
 pub fn parse_textured(text: &str, file: &str) -> Result<Vec<(Sample, Surface)>, SamplesError> {
     parse_lines(text, file, true)
 }
@@ -39,11 +40,14 @@ fn parse_lines(
     textured: bool,
 ) -> Result<Vec<(Sample, Surface)>, SamplesError> {
     let (most, shape) = if textured {
-        (8, "`px,py,pz,nx,ny,nz` or `px,py,pz,nx,ny,nz,u,v`")
+        (
+            12,
+            "`px,py,pz,nx,ny,nz`, `px,py,pz,nx,ny,nz,u,v` or `px,py,pz,nx,ny,nz,u,v,tx,ty,tz,tw`",
+        )
     } else {
         (6, "`px,py,pz,nx,ny,nz`")
     };
-    let exactly = if textured { "6 or 8" } else { "exactly 6" };
+    let exactly = if textured { "6, 8 or 12" } else { "exactly 6" };
     let mut samples = Vec::new();
     for (index, line) in text.lines().enumerate() {
         if line.trim().is_empty() {
@@ -55,7 +59,7 @@ fn parse_lines(
             column,
             message,
         };
-        let mut values = [0.0f64; 8];
+        let mut values = [0.0f64; 12];
         let mut count = 0;
         let mut column = 1;
         for field in line.split(',') {
@@ -83,7 +87,7 @@ fn parse_lines(
             values[count] = value;
             count += 1;
         }
-        if count != 6 && !(textured && count == 8) {
+        if count != 6 && !(textured && (count == 8 || count == 12)) {
             return Err(fail(
                 line.chars().count() + 1,
                 format!("found {count} numbers; each sample is {exactly}, {shape}"),
@@ -95,6 +99,11 @@ fn parse_lines(
         };
         let surface = Surface {
             texcoord: [values[6], values[7]],
+            tangent: if count == 12 {
+                [values[8], values[9], values[10], values[11]]
+            } else {
+                Surface::default().tangent
+            },
         };
         samples.push((sample, surface));
     }

@@ -120,7 +120,7 @@ fn eval_reads_texture_coordinates_for_a_textured_scene() {
     ]);
     assert_eq!(out.status.code(), Some(1));
     assert!(
-        stderr(&out).contains("each sample is 6 or 8"),
+        stderr(&out).contains("each sample is 6, 8 or 12"),
         "{}",
         stderr(&out)
     );

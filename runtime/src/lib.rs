@@ -50,10 +50,25 @@ pub const NORMAL_LOCATION: u32 = 1;
 /// The byte stride of one [`Vertex`]: two `Float32x3`.
 pub const VERTEX_STRIDE: u64 = 24;
 /// The texture coordinate's location (`lightc::lower::abi::TEXCOORD_LOCATION`),
-/// in a second vertex buffer of `Float32x2`s for textured pipelines.
+/// in the second vertex buffer of textured pipelines ([`Surface`]).
 pub const TEXCOORD_LOCATION: u32 = 2;
-/// The byte stride of the texture-coordinate buffer: one `Float32x2`.
-pub const TEXCOORD_STRIDE: u64 = 8;
+/// The tangent's location (`lightc::lower::abi::TANGENT_LOCATION`), in
+/// the same buffer.
+pub const TANGENT_LOCATION: u32 = 3;
+/// The byte stride of one [`Surface`]: a `Float32x2` and a `Float32x4`.
+pub const SURFACE_STRIDE: u64 = 24;
+
+/// One vertex's texture-space attributes, in the second vertex buffer of a
+/// textured pipeline: the texture coordinate (location 2) and the tangent
+/// with its bitangent sign in `w` (location 3). Shaders that read no
+/// tangent ignore it.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Surface {
+    /// The texture coordinate `(u, v)`.
+    pub texcoord: [f32; 2],
+    /// The object-space tangent and the bitangent sign.
+    pub tangent: [f32; 4],
+}
 /// The bind group of the sampler and the textures (`lightc::lower::abi::TEXTURES_GROUP`).
 pub const TEXTURES_GROUP: u32 = 1;
 /// The sampler's binding in [`TEXTURES_GROUP`] (`lightc::lower::abi::SAMPLER_BINDING`).
@@ -290,7 +305,7 @@ pub struct Frame {
     vertex_buffer: wgpu::Buffer,
     index_buffer: Option<wgpu::Buffer>,
     bind_group: wgpu::BindGroup,
-    texcoord_buffer: Option<wgpu::Buffer>,
+    surface_buffer: Option<wgpu::Buffer>,
     texture_group: Option<wgpu::BindGroup>,
     stride: usize,
     ranges: Vec<Range<u32>>,
@@ -457,7 +472,8 @@ impl Gpu {
     }
 
     /// [`Gpu::pipeline_with`] for textured shaders: a second vertex buffer
-    /// of texture coordinates (`Float32x2` at [`TEXCOORD_LOCATION`]), and
+    /// of [`Surface`]s (`Float32x2` at [`TEXCOORD_LOCATION`], `Float32x4`
+    /// at [`TANGENT_LOCATION`]), and
     /// bind group [`TEXTURES_GROUP`] holding a non-filtering sampler at
     /// [`SAMPLER_BINDING`] and one unfilterable-float 2D texture at each of
     /// `bindings` (in increasing order, as the GL backend numbers its
@@ -550,11 +566,18 @@ impl Gpu {
                 shader_location: NORMAL_LOCATION,
             },
         ];
-        let texcoord_attribute = [wgpu::VertexAttribute {
-            format: wgpu::VertexFormat::Float32x2,
-            offset: 0,
-            shader_location: TEXCOORD_LOCATION,
-        }];
+        let surface_attributes = [
+            wgpu::VertexAttribute {
+                format: wgpu::VertexFormat::Float32x2,
+                offset: 0,
+                shader_location: TEXCOORD_LOCATION,
+            },
+            wgpu::VertexAttribute {
+                format: wgpu::VertexFormat::Float32x4,
+                offset: 8,
+                shader_location: TANGENT_LOCATION,
+            },
+        ];
         let mut buffers = vec![Some(wgpu::VertexBufferLayout {
             array_stride: VERTEX_STRIDE,
             step_mode: wgpu::VertexStepMode::Vertex,
@@ -564,9 +587,9 @@ impl Gpu {
         let mut own_layout = None;
         if let Some(bindings) = textures {
             buffers.push(Some(wgpu::VertexBufferLayout {
-                array_stride: TEXCOORD_STRIDE,
+                array_stride: SURFACE_STRIDE,
                 step_mode: wgpu::VertexStepMode::Vertex,
-                attributes: &texcoord_attribute,
+                attributes: &surface_attributes,
             }));
             let mut entries = vec![wgpu::BindGroupLayoutEntry {
                 binding: SAMPLER_BINDING,
@@ -691,8 +714,8 @@ impl Gpu {
         self.textured_frame(pipeline, size, vertices, &[], indices, draws, &[])
     }
 
-    /// [`Gpu::frame`] for a [`Gpu::textured_pipeline`]: one texture
-    /// coordinate per vertex, and the textures, one per binding the
+    /// [`Gpu::frame`] for a [`Gpu::textured_pipeline`]: one [`Surface`]
+    /// per vertex, and the textures, one per binding the
     /// pipeline was built with, uploaded as [`TEXTURE_FORMAT`] (one mip
     /// level) and sampled with nearest filtering and repeat wrapping.
     #[expect(
@@ -704,23 +727,23 @@ impl Gpu {
         pipeline: &Pipeline,
         size: Size,
         vertices: &[Vertex],
-        texcoords: &[[f32; 2]],
+        surfaces: &[Surface],
         indices: Option<&[u32]>,
         draws: &[Draw],
         textures: &[Texture],
     ) -> Result<Frame, RuntimeError> {
         let texture_group = match &pipeline.textures {
-            None if textures.is_empty() && texcoords.is_empty() => None,
+            None if textures.is_empty() && surfaces.is_empty() => None,
             None => {
                 return Err(RuntimeError::Mismatch(
-                    "textures and texture coordinates need a textured pipeline".into(),
+                    "textures and surfaces need a textured pipeline".into(),
                 ));
             }
             Some((layout, bindings)) => {
-                if texcoords.len() != vertices.len() {
+                if surfaces.len() != vertices.len() {
                     return Err(RuntimeError::Mismatch(format!(
-                        "{} texture coordinates for {} vertices",
-                        texcoords.len(),
+                        "{} surfaces for {} vertices",
+                        surfaces.len(),
                         vertices.len()
                     )));
                 }
@@ -733,14 +756,14 @@ impl Gpu {
                 Some(self.texture_group(layout, textures)?)
             }
         };
-        let texcoord_buffer = texture_group.as_ref().map(|_| {
-            let mut bytes: Vec<u8> = texcoords
+        let surface_buffer = texture_group.as_ref().map(|_| {
+            let mut bytes: Vec<u8> = surfaces
                 .iter()
-                .flatten()
+                .flat_map(|s| s.texcoord.iter().chain(&s.tangent))
                 .flat_map(|x| x.to_le_bytes())
                 .collect();
-            bytes.resize(bytes.len().max(TEXCOORD_STRIDE as usize), 0);
-            self.buffer("texcoords", &bytes, wgpu::BufferUsages::VERTEX)
+            bytes.resize(bytes.len().max(SURFACE_STRIDE as usize), 0);
+            self.buffer("surfaces", &bytes, wgpu::BufferUsages::VERTEX)
         });
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let device = &self.device;
@@ -828,7 +851,7 @@ impl Gpu {
             vertex_buffer,
             index_buffer,
             bind_group,
-            texcoord_buffer,
+            surface_buffer,
             texture_group,
             stride,
             ranges: draws.iter().map(|d| d.range.clone()).collect(),
@@ -885,8 +908,8 @@ impl Gpu {
             });
             pass.set_pipeline(&frame.pipeline);
             pass.set_vertex_buffer(0, frame.vertex_buffer.slice(..));
-            if let Some(texcoords) = &frame.texcoord_buffer {
-                pass.set_vertex_buffer(1, texcoords.slice(..));
+            if let Some(surfaces) = &frame.surface_buffer {
+                pass.set_vertex_buffer(1, surfaces.slice(..));
             }
             if let Some(group) = &frame.texture_group {
                 pass.set_bind_group(TEXTURES_GROUP, group, &[]);
@@ -1006,7 +1029,7 @@ impl Gpu {
     }
 
     /// [`Gpu::render_triangles`] with textures: a depth-tested textured
-    /// pipeline, one texture coordinate per vertex.
+    /// pipeline, one [`Surface`] per vertex.
     #[expect(
         clippy::too_many_arguments,
         reason = "render_triangles' input and the two texture inputs"
@@ -1015,7 +1038,7 @@ impl Gpu {
         &self,
         shaders: &Shaders,
         vertices: &[Vertex],
-        texcoords: &[[f32; 2]],
+        surfaces: &[Surface],
         indices: &[u32],
         uniforms: &[u8],
         textures: &[Texture],
@@ -1032,7 +1055,7 @@ impl Gpu {
             &pipeline,
             size,
             vertices,
-            texcoords,
+            surfaces,
             Some(indices),
             &[draw],
             textures,

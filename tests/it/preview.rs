@@ -332,3 +332,31 @@ fn a_textured_sphere_shows_its_checker() {
         "an untextured grey sphere has r = g <= b"
     );
 }
+
+#[test]
+fn a_normal_mapped_sphere_is_faceted() {
+    // normal_mapped.ron's map tilts alternate squares east and west: more
+    // than a fifth of the disc differs visibly from the unmapped sphere,
+    // and the outline is the same (a normal map moves no geometry).
+    let mapped = spec("normal_mapped.ron");
+    let Some(image) = render(&mapped, SIZE) else {
+        return;
+    };
+    let plain = Scene {
+        textures: Default::default(),
+        ..mapped
+    };
+    let flat = render(&plain, SIZE).expect("rendered above");
+    let (a, b) = (disc(&image), disc(&flat));
+    assert_eq!(a.len(), b.len());
+    let differ = a
+        .iter()
+        .zip(&b)
+        .filter(|((_, _, p), (_, _, q))| (luminance(*p) - luminance(*q)).abs() > 10.0)
+        .count();
+    assert!(
+        differ > a.len() / 5,
+        "{differ} of {} pixels differ",
+        a.len()
+    );
+}

@@ -45,14 +45,15 @@ fn texture(rng: &mut Rng) -> Texture {
 /// A random scene made per-fragment, with one or both maps.
 fn textured_scene(rng: &mut Rng) -> Scene {
     let scene = random::scene(rng);
-    let (diffuse, specular) = match rng.below(3) {
-        0 => (Some(texture(rng)), None),
-        1 => (None, Some(texture(rng))),
-        _ => (Some(texture(rng)), Some(texture(rng))),
-    };
+    let map = |rng: &mut Rng| rng.chance(0.6).then(|| texture(rng));
+    let (diffuse, specular, normal) = (map(rng), map(rng), map(rng));
     Scene {
         shading: Shading::PerFragment,
-        textures: Textures { diffuse, specular },
+        textures: Textures {
+            diffuse,
+            specular,
+            normal,
+        },
         ..scene
     }
 }
@@ -81,15 +82,23 @@ fn check_against_reference(scene: &Scene, rng: &mut Rng, samples: usize) -> f64 
         let (position, normal) = random::sample(rng);
         // Coordinates well outside [0, 1] exercise the repeat wrap.
         let texcoord = [rng.range(-3.0, 4.0), rng.range(-3.0, 4.0)];
+        // Any tangent, not necessarily perpendicular to the normal, either sign.
+        let [tx, ty, tz] = rng.unit_vec3();
+        let length = rng.range(0.25, 4.0);
+        let sign = if rng.chance(0.5) { 1.0 } else { -1.0 };
+        let surface = Surface {
+            texcoord,
+            tangent: [tx * length, ty * length, tz * length, sign],
+        };
         for face in [Face::Front, Face::Back] {
             let got = compiled.eval_at(
                 &Sample { position, normal },
-                &Surface { texcoord },
+                &surface,
                 face,
                 Precision::F64,
                 &uniforms,
             );
-            let want = reference::shade_textured(scene, position, normal, texcoord, face);
+            let want = reference::shade_textured(scene, position, normal, &surface, face);
             let e = error(got, want);
             assert!(
                 e <= TOLERANCE,
@@ -110,6 +119,94 @@ fn interpreter_matches_reference_on_textured_scenes() {
         worst = worst.max(check_against_reference(&scene, &mut rng, 20));
     }
     eprintln!("textured scenes: worst relative error {worst:e}");
+    let mut rng = Rng::new(0x7e47_0002);
+    check_against_reference(&spec("normal_mapped.ron"), &mut rng, 400);
+}
+
+#[test]
+fn a_flat_normal_map_changes_nothing() {
+    // The texel (0.5, 0.5, 1) encodes t = (0, 0, 1): n′ = N̂, whatever the
+    // tangent, so the colour is the unmapped scene's (to rounding: n′ is
+    // N̂ normalised once more).
+    let base = spec("per_fragment.ron");
+    let mapped = Scene {
+        textures: Textures {
+            normal: Some(Texture::Checker {
+                size: [1, 1],
+                a: [0.5, 0.5, 1.0, 1.0],
+                b: [0.5, 0.5, 1.0, 1.0],
+            }),
+            ..Textures::default()
+        },
+        ..base.clone()
+    };
+    let plain = lightc::compile(&base, &Options::default()).expect("compiles");
+    let compiled = lightc::compile(&mapped, &Options::default()).expect("compiles");
+    let uniforms = plain.default_uniforms();
+    let mut rng = Rng::new(0x7e47_0003);
+    for _ in 0..200 {
+        let (position, normal) = random::sample(&mut rng);
+        let [tx, ty, tz] = rng.unit_vec3();
+        let surface = Surface {
+            texcoord: [rng.unit(), rng.unit()],
+            tangent: [tx, ty, tz, 1.0],
+        };
+        let sample = Sample { position, normal };
+        let want = plain.eval_at(&sample, &surface, Face::Front, Precision::F64, &uniforms);
+        let got = compiled.eval_at(&sample, &surface, Face::Front, Precision::F64, &uniforms);
+        assert!(error(got, want) < 1e-12, "{got:?} against {want:?}");
+    }
+}
+
+#[test]
+fn a_tilted_normal_map_tilts_the_normal_towards_the_tangent() {
+    // One light along +x, the surface facing +z with its tangent along +x:
+    // unmapped, n · l = 0 (no diffuse); the texel (1, 0.5, 0.5) encodes
+    // t = (1, 0, 0), so n′ = T̂ = +x and the light hits it head on. The
+    // bitangent's sign flips the effect of green: (0.5, 1, 0.5) gives
+    // n′ = B = w (N × T) = w · (+y).
+    let scene = |texel: [f64; 4], light: [f64; 4]| {
+        let mut scene = Scene {
+            shading: Shading::PerFragment,
+            scene_ambient: [0.0, 0.0, 0.0, 1.0],
+            lights: vec![lightc::Light {
+                position: light,
+                ..lightc::Light::gl_default(0)
+            }],
+            textures: Textures {
+                normal: Some(Texture::Texels {
+                    size: [1, 1],
+                    texels: vec![texel],
+                }),
+                ..Textures::default()
+            },
+            ..Scene::default()
+        };
+        scene.front.diffuse = [1.0; 4];
+        scene
+    };
+    let shade = |scene: &Scene, w: f64| {
+        let compiled = lightc::compile(scene, &Options::default()).expect("compiles");
+        compiled.eval_at(
+            &Sample {
+                position: [0.0; 3],
+                normal: [0.0, 0.0, 1.0],
+            },
+            &Surface {
+                texcoord: [0.5, 0.5],
+                tangent: [1.0, 0.0, 0.0, w],
+            },
+            Face::Front,
+            Precision::F64,
+            &compiled.default_uniforms(),
+        )[0]
+    };
+    let x = [1.0, 0.0, 0.0, 0.0];
+    let y = [0.0, 1.0, 0.0, 0.0];
+    assert_eq!(shade(&scene([1.0, 0.5, 0.5, 1.0], x), 1.0), 1.0);
+    assert_eq!(shade(&scene([0.5, 0.5, 1.0, 1.0], x), 1.0), 0.0);
+    assert_eq!(shade(&scene([0.5, 1.0, 0.5, 1.0], y), 1.0), 1.0);
+    assert_eq!(shade(&scene([0.5, 1.0, 0.5, 1.0], y), -1.0), 0.0);
 }
 
 /// Emission 0, no lights, ambient 1 everywhere: the colour is the diffuse
@@ -121,7 +218,7 @@ fn texel_probe(texture: Texture) -> lightc::Compiled {
         lights: vec![],
         textures: Textures {
             diffuse: Some(texture),
-            specular: None,
+            ..Textures::default()
         },
         ..Scene::default()
     };
@@ -148,7 +245,10 @@ fn texel_lookup_is_nearest_and_repeats() {
                 position: [0.0; 3],
                 normal: [0.0, 0.0, 1.0],
             },
-            &Surface { texcoord: [u, v] },
+            &Surface {
+                texcoord: [u, v],
+                ..Surface::default()
+            },
             Face::Front,
             precision,
             &uniforms,

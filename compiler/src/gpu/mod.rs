@@ -33,12 +33,12 @@ mod samples;
 
 pub use lightc_runtime::{Backend, Gpu, RuntimeError, Shaders, Size, Topology, Vertex};
 pub use report::{Failure, Report, format_table};
-pub use samples::{model_views, samples, texcoords};
+pub use samples::{model_views, samples, surfaces};
 
 use crate::interp::bounds::{self, Bound, ColorBound, Interval};
 use crate::interp::{self, Env, Uniforms, Value};
 use crate::ir::{Expr, Handle};
-use crate::{Compiled, EmitError, GlslVersion, Sample, Stage};
+use crate::{Compiled, EmitError, GlslVersion, Sample, Stage, Surface};
 
 /// The GLSL version validated on the GL backend: desktop 450, the version
 /// whose uniform block carries `layout(binding = 0)`. wgpu's GL
@@ -187,8 +187,8 @@ struct Render {
     topology: Topology,
     size: Size,
     vertices: Vec<Vertex>,
-    /// One texture coordinate per vertex (textured programs only).
-    texcoords: Vec<[f32; 2]>,
+    /// One texture coordinate and tangent per vertex (textured programs only).
+    surfaces: Vec<lightc_runtime::Surface>,
     draws: Vec<lightc_runtime::Draw>,
     expected: Vec<Expected>,
 }
@@ -198,8 +198,8 @@ struct Render {
 #[derive(Clone, Debug)]
 pub struct Plan {
     samples: Vec<Sample>,
-    /// Each sample's texture coordinate ([`texcoords`]).
-    texcoords: Vec<[f64; 2]>,
+    /// Each sample's texture coordinate and tangent ([`surfaces`]).
+    surfaces: Vec<Surface>,
     uniforms: Vec<Uniforms<f64>>,
     renders: Vec<Render>,
     /// Triangles dropped because their vertices could not be placed on
@@ -227,14 +227,15 @@ impl Default for PlanOptions {
 
 fn f32_env(
     sample: &Sample,
-    texcoord: [f64; 2],
+    surface: &Surface,
     front_facing: bool,
     uniforms: &Uniforms<f32>,
 ) -> Env<f32> {
     Env {
         position: sample.position.map(|x| x as f32),
         normal: sample.normal.map(|x| x as f32),
-        texcoord: texcoord.map(|x| x as f32),
+        texcoord: surface.texcoord.map(|x| x as f32),
+        tangent: surface.tangent.map(|x| x as f32),
         front_facing,
         uniforms: uniforms.clone(),
     }
@@ -272,7 +273,7 @@ impl Plan {
     ) -> Plan {
         let mut plan = Plan {
             samples: samples.to_vec(),
-            texcoords: texcoords(samples.len()),
+            surfaces: surfaces(samples),
             uniforms: uniforms.to_vec(),
             renders: Vec::new(),
             skipped_triangles: 0,
@@ -297,7 +298,7 @@ impl Plan {
             topology: Topology::Points,
             size,
             vertices: Vec::new(),
-            texcoords: Vec::new(),
+            surfaces: Vec::new(),
             draws: Vec::new(),
             expected: Vec::new(),
         };
@@ -309,11 +310,11 @@ impl Plan {
             let mut draw_uniforms = uniforms.clone();
             draw_uniforms.projection = [[0.0; 4], [0.0; 4], [0.0; 4], [cx, cy, 0.5, 1.0]];
             let f32_uniforms = draw_uniforms.to::<f32>();
-            let env = f32_env(sample, self.texcoords[i], true, &f32_uniforms);
+            let env = f32_env(sample, &self.surfaces[i], true, &f32_uniforms);
             let (interp, bound) = expect(compiled, &env, &[], &[]);
             render.vertices.push(vertex(sample));
             if textured {
-                render.texcoords.push(self.texcoords[i].map(|x| x as f32));
+                render.surfaces.push(runtime_surface(&self.surfaces[i]));
             }
             render.draws.push(lightc_runtime::Draw {
                 uniforms: compiled.uniform_bytes(&draw_uniforms),
@@ -348,7 +349,7 @@ impl Plan {
             topology: Topology::Triangles,
             size,
             vertices: Vec::new(),
-            texcoords: Vec::new(),
+            surfaces: Vec::new(),
             draws: Vec::new(),
             expected: Vec::new(),
         };
@@ -372,7 +373,7 @@ impl Plan {
             let mut at_vertex = Vec::new();
             let mut placed = true;
             for (k, &s) in vertices.iter().enumerate() {
-                let env = f32_env(&self.samples[s], self.texcoords[s], front, &f32_uniforms);
+                let env = f32_env(&self.samples[s], &self.surfaces[s], front, &f32_uniforms);
                 let values = interp::eval_all(program, &env, &[]);
                 let bounds = bounds::eval_all(program, &env, &[], &[]).values;
                 placed &= on_corner(&bounds[program.position.index()], corners[k], size);
@@ -391,11 +392,9 @@ impl Plan {
                 .vertices
                 .extend(vertices.iter().map(|&s| vertex(&self.samples[s])));
             if textured {
-                render.texcoords.extend(
-                    vertices
-                        .iter()
-                        .map(|&s| self.texcoords[s].map(|x| x as f32)),
-                );
+                render
+                    .surfaces
+                    .extend(vertices.iter().map(|&s| runtime_surface(&self.surfaces[s])));
             }
             render.draws.push(lightc_runtime::Draw {
                 uniforms: compiled.uniform_bytes(&draw_uniforms),
@@ -414,7 +413,7 @@ impl Plan {
                 let first = vertices[0];
                 let env = f32_env(
                     &self.samples[first],
-                    self.texcoords[first],
+                    &self.surfaces[first],
                     front,
                     &f32_uniforms,
                 );
@@ -547,7 +546,7 @@ impl Plan {
                 pipeline,
                 render.size,
                 &render.vertices,
-                &render.texcoords,
+                &render.surfaces,
                 None,
                 &render.draws,
                 &textures,
@@ -643,6 +642,13 @@ pub fn runtime_textures(program: &crate::ir::Program) -> Vec<lightc_runtime::Tex
             texels: t.texels.iter().map(|c| c.map(|x| x as f32)).collect(),
         })
         .collect()
+}
+
+fn runtime_surface(surface: &Surface) -> lightc_runtime::Surface {
+    lightc_runtime::Surface {
+        texcoord: surface.texcoord.map(|x| x as f32),
+        tangent: surface.tangent.map(|x| x as f32),
+    }
 }
 
 fn vertex(sample: &Sample) -> Vertex {
@@ -929,6 +935,7 @@ mod tests {
         assert_eq!(lightc_runtime::POSITION_LOCATION, abi::POSITION_LOCATION);
         assert_eq!(lightc_runtime::NORMAL_LOCATION, abi::NORMAL_LOCATION);
         assert_eq!(lightc_runtime::TEXCOORD_LOCATION, abi::TEXCOORD_LOCATION);
+        assert_eq!(lightc_runtime::TANGENT_LOCATION, abi::TANGENT_LOCATION);
         assert_eq!(lightc_runtime::TEXTURES_GROUP, abi::TEXTURES_GROUP);
         assert_eq!(lightc_runtime::SAMPLER_BINDING, abi::SAMPLER_BINDING);
     }

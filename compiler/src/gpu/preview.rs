@@ -116,9 +116,11 @@ impl Default for PreviewOptions {
 pub struct Mesh {
     /// Position and normal per vertex.
     pub vertices: Vec<Vertex>,
-    /// The texture coordinate per vertex: `u` along the longitude, `v`
-    /// from the north pole (0) to the south pole (1).
-    pub texcoords: Vec<[f32; 2]>,
+    /// The texture coordinate and tangent per vertex: `u` along the
+    /// longitude, `v` from the north pole (0) to the south pole (1); the
+    /// tangent along `+u` with `w = 1`, so that `B = N × T` points north
+    /// (towards `−v`, up the texture image: glTF's `+y`).
+    pub surfaces: Vec<lightc_runtime::Surface>,
     /// Three indices per triangle.
     pub indices: Vec<u32>,
 }
@@ -128,12 +130,13 @@ pub struct Mesh {
 /// triangle counter-clockwise seen from outside (the harness's front faces).
 /// The poles' degenerate triangles are left out. Texture coordinates are
 /// `(j / slices, i / stacks)`: `u` turns once round the equator (the seam
-/// at φ = 0 has a vertex for each end), `v` runs from pole to pole.
+/// at φ = 0 has a vertex for each end), `v` runs from pole to pole; the
+/// tangents point east.
 pub fn sphere(stacks: u32, slices: u32) -> Mesh {
     use std::f64::consts::{PI, TAU};
     let (stacks, slices) = (stacks.max(2), slices.max(3));
     let mut vertices = Vec::with_capacity(((stacks + 1) * (slices + 1)) as usize);
-    let mut texcoords = Vec::with_capacity(vertices.capacity());
+    let mut surfaces = Vec::with_capacity(vertices.capacity());
     for i in 0..=stacks {
         let theta = PI * f64::from(i) / f64::from(stacks);
         for j in 0..=slices {
@@ -150,10 +153,14 @@ pub fn sphere(stacks: u32, slices: u32) -> Mesh {
                 position: p,
                 normal: p,
             });
-            texcoords.push([
-                (f64::from(j) / f64::from(slices)) as f32,
-                (f64::from(i) / f64::from(stacks)) as f32,
-            ]);
+            // ∂p/∂φ is along (−sin φ, 0, −cos φ): east, the way u grows.
+            surfaces.push(lightc_runtime::Surface {
+                texcoord: [
+                    (f64::from(j) / f64::from(slices)) as f32,
+                    (f64::from(i) / f64::from(stacks)) as f32,
+                ],
+                tangent: [-phi.sin() as f32, 0.0, -phi.cos() as f32, 1.0],
+            });
         }
     }
     let at = |i: u32, j: u32| i * (slices + 1) + j;
@@ -171,7 +178,7 @@ pub fn sphere(stacks: u32, slices: u32) -> Mesh {
     }
     Mesh {
         vertices,
-        texcoords,
+        surfaces,
         indices,
     }
 }
@@ -252,7 +259,7 @@ pub fn render(
         gpu.render_textured_triangles(
             &shaders,
             &mesh.vertices,
-            &mesh.texcoords,
+            &mesh.surfaces,
             &mesh.indices,
             &uniforms,
             &textures,

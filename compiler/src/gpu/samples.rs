@@ -1,7 +1,7 @@
 //! Deterministic samples and model-views for `lightc validate`: spread
 //! over the scene, plus the cases the numerical guards exist for.
 
-use crate::{Sample, Scene};
+use crate::{Sample, Scene, Surface};
 
 /// A tiny deterministic generator (SplitMix64), so `validate` checks the
 /// same samples on every machine.
@@ -79,12 +79,41 @@ pub fn samples(scene: &Scene, count: usize) -> Vec<Sample> {
     out
 }
 
-/// `count` texture coordinates, one per sample: spread over [−1.5, 2.5]²,
-/// so that repeat wrapping and negative coordinates are exercised.
-pub fn texcoords(count: usize) -> Vec<[f64; 2]> {
+/// One texture-space frame per sample: a texture coordinate spread over
+/// [−1.5, 2.5]² (so that repeat wrapping and negative coordinates are
+/// exercised), and a tangent perpendicular to the sample's normal (of
+/// length 0.5 to 2, the bitangent sign alternating).
+pub fn surfaces(samples: &[Sample]) -> Vec<Surface> {
     let mut rng = Rng(0x7e11_c00d);
-    (0..count)
-        .map(|_| [rng.range(-1.5, 2.5), rng.range(-1.5, 2.5)])
+    samples
+        .iter()
+        .enumerate()
+        .map(|(k, sample)| {
+            let texcoord = [rng.range(-1.5, 2.5), rng.range(-1.5, 2.5)];
+            let n = sample.normal;
+            let r = [
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+            ];
+            // r × n is perpendicular to n; fall back to an axis when it vanishes.
+            let mut t = [
+                r[1] * n[2] - r[2] * n[1],
+                r[2] * n[0] - r[0] * n[2],
+                r[0] * n[1] - r[1] * n[0],
+            ];
+            let mut length = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
+            if length < 1e-3 {
+                t = [n[1] + n[2], -n[0], -n[0]];
+                length = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt().max(1e-300);
+            }
+            let scale = rng.range(0.5, 2.0) / length;
+            let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+            Surface {
+                texcoord,
+                tangent: [t[0] * scale, t[1] * scale, t[2] * scale, sign],
+            }
+        })
         .collect()
 }
 

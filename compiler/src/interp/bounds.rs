@@ -762,6 +762,7 @@ pub fn eval_all(
                 let zero = Interval::point(0.0);
                 Bound::Float([Interval::input(u), Interval::input(v), zero, zero], 2)
             }
+            Expr::Input(Input::Tangent) => Bound::Float(env.tangent.map(Interval::input), 4),
             Expr::Sample { texture, coord } => {
                 let (uv, _) = values[coord.index()].float();
                 Bound::Float(

@@ -25,6 +25,9 @@ pub struct Env<R: Real> {
     pub normal: [R; 3],
     /// The texture-coordinate attribute (read only by textured scenes).
     pub texcoord: [R; 2],
+    /// The tangent attribute, `w` the bitangent sign (read only by
+    /// normal-mapped scenes).
+    pub tangent: [R; 4],
     /// The fragment's facing.
     pub front_facing: bool,
     /// The uniform values.
@@ -101,6 +104,7 @@ pub fn eval_all<R: Real>(
             Expr::Input(Input::TexCoord) => {
                 Value::Float([env.texcoord[0], env.texcoord[1], R::ZERO, R::ZERO], 2)
             }
+            Expr::Input(Input::Tangent) => Value::Float(env.tangent, 4),
             Expr::Sample { texture, coord } => {
                 let (uv, _) = values[coord.index()].float();
                 Value::Float(

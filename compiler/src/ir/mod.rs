@@ -224,6 +224,10 @@ pub enum Input {
     Normal,
     /// Texture coordinate `(u, v)`, `vec2<f32>` at location 2.
     TexCoord,
+    /// Object-space tangent along `+u` and, in `w`, the bitangent's sign
+    /// (`B = w · (N × T)`, MikkTSpace's and glTF's convention),
+    /// `vec4<f32>` at location 3.
+    Tangent,
 }
 
 impl Input {
@@ -232,6 +236,7 @@ impl Input {
         match self {
             Input::Position | Input::Normal => Type::VEC3,
             Input::TexCoord => Type::Vector(2, Scalar::F32),
+            Input::Tangent => Type::VEC4,
         }
     }
 }

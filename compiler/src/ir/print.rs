@@ -39,6 +39,7 @@ fn op_name(expr: &Expr) -> String {
         Expr::Input(Input::Position) => "input position".into(),
         Expr::Input(Input::Normal) => "input normal".into(),
         Expr::Input(Input::TexCoord) => "input texcoord".into(),
+        Expr::Input(Input::Tangent) => "input tangent".into(),
         Expr::Sample { texture, .. } => format!("sample texture{texture}"),
         Expr::Builtin(Builtin::FrontFacing) => "builtin front_facing".into(),
         Expr::Uniform(u) => match (u.name(), u) {

@@ -8,6 +8,7 @@
 //! | object-space position | vertex input, location 0 | `vec3<f32>` |
 //! | object-space normal | vertex input, location 1 | `vec3<f32>` |
 //! | texture coordinate (textured scenes) | vertex input, location 2 | `vec2<f32>` |
+//! | tangent, w = bitangent sign (normal-mapped scenes) | vertex input, location 3 | `vec4<f32>` |
 //! | `Transforms` | `@group(0) @binding(0)`, uniform | struct below |
 //! | `texture_sampler` (textured scenes) | `@group(1) @binding(0)` | `sampler` (nearest, repeat) |
 //! | each texture map (textured scenes) | `@group(1) @binding(1..)` | `texture_2d<f32>` |
@@ -45,6 +46,10 @@ pub const NORMAL_LOCATION: u32 = 1;
 pub const TEXCOORD: &str = "texcoord";
 /// The texture-coordinate attribute's location (declared only by textured scenes).
 pub const TEXCOORD_LOCATION: u32 = 2;
+/// The tangent attribute's name.
+pub const TANGENT: &str = "tangent";
+/// The tangent attribute's location (declared only by normal-mapped scenes).
+pub const TANGENT_LOCATION: u32 = 3;
 /// The bind group of the sampler and the textures.
 pub const TEXTURES_GROUP: u32 = 1;
 /// The sampler's binding in [`TEXTURES_GROUP`].
@@ -59,6 +64,10 @@ pub const DIFFUSE_MAP: &str = "diffuse_map";
 pub const SPECULAR_MAP_BINDING: u32 = 2;
 /// The specular map's variable name.
 pub const SPECULAR_MAP: &str = "specular_map";
+/// The normal map's binding in [`TEXTURES_GROUP`].
+pub const NORMAL_MAP_BINDING: u32 = 3;
+/// The normal map's variable name.
+pub const NORMAL_MAP: &str = "normal_map";
 /// The vertex output struct's name.
 pub const VERTEX_OUTPUT: &str = "VertexOutput";
 /// The clip-position member's name.

@@ -177,10 +177,19 @@ fn build_module(program: &Program) -> Module {
     ];
     // Textured scenes only: one vertex layout still serves every untextured spec.
     if program.uses(&Expr::Input(Input::TexCoord)) {
+        vs.texcoord = Some(vs.function.arguments.len() as u32);
         vs.function.arguments.push(FunctionArgument {
             name: Some(abi::TEXCOORD.into()),
             ty: types.vectors[0],
             binding: Some(abi::attribute_binding(abi::TEXCOORD_LOCATION)),
+        });
+    }
+    if program.uses(&Expr::Input(Input::Tangent)) {
+        vs.tangent = Some(vs.function.arguments.len() as u32);
+        vs.function.arguments.push(FunctionArgument {
+            name: Some(abi::TANGENT.into()),
+            ty: types.vectors[2],
+            binding: Some(abi::attribute_binding(abi::TANGENT_LOCATION)),
         });
     }
     let mut roots = vec![program.position];
@@ -268,6 +277,9 @@ struct FunctionLowerer<'a> {
     emitter: Emitter,
     values: Vec<Option<Handle<Expression>>>,
     facing: Option<u32>,
+    /// The texture-coordinate and tangent arguments' indices, when declared.
+    texcoord: Option<u32>,
+    tangent: Option<u32>,
     global: Option<Handle<Expression>>,
     /// The sampler and the textures' globals, for a textured program.
     textures: Option<(
@@ -299,6 +311,8 @@ impl<'a> FunctionLowerer<'a> {
             emitter,
             values: vec![None; program.nodes.len()],
             facing: None,
+            texcoord: None,
+            tangent: None,
             global: None,
             textures,
         }
@@ -391,7 +405,14 @@ impl<'a> FunctionLowerer<'a> {
             Expr::Const(c) => self.literal(c),
             Expr::Input(Input::Position) => self.pre_emitted(Expression::FunctionArgument(0)),
             Expr::Input(Input::Normal) => self.pre_emitted(Expression::FunctionArgument(1)),
-            Expr::Input(Input::TexCoord) => self.pre_emitted(Expression::FunctionArgument(2)),
+            Expr::Input(Input::TexCoord) => {
+                let index = self.texcoord.expect("texcoord argument declared");
+                self.pre_emitted(Expression::FunctionArgument(index))
+            }
+            Expr::Input(Input::Tangent) => {
+                let index = self.tangent.expect("tangent argument declared");
+                self.pre_emitted(Expression::FunctionArgument(index))
+            }
             Expr::Sample { texture, coord } => {
                 let coordinate = v(coord);
                 let (sampler, images) = self.textures.clone().expect("textures declared");

@@ -253,6 +253,7 @@ impl Checker<'_> {
         let maps = [
             ("textures.diffuse", scene.textures.diffuse.as_ref()),
             ("textures.specular", scene.textures.specular.as_ref()),
+            ("textures.normal", scene.textures.normal.as_ref()),
         ];
         for (name, texture) in maps {
             let Some(texture) = texture else { continue };

@@ -198,12 +198,15 @@ pub struct Textures {
     pub diffuse: Option<Texture>,
     /// The specular map: its RGB modulates `s_cm`.
     pub specular: Option<Texture>,
+    /// The tangent-space normal map: its RGB encodes the normal as
+    /// `2 · rgb − 1` in the (tangent, bitangent, normal) frame.
+    pub normal: Option<Texture>,
 }
 
 impl Textures {
     /// Whether the scene has any map.
     pub fn any(&self) -> bool {
-        self.diffuse.is_some() || self.specular.is_some()
+        self.diffuse.is_some() || self.specular.is_some() || self.normal.is_some()
     }
 }
 

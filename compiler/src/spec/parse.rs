@@ -94,6 +94,7 @@ fn resolve(raw: RawScene) -> Scene {
             .map_or_else(Default::default, |t| super::Textures {
                 diffuse: t.diffuse,
                 specular: t.specular,
+                normal: t.normal,
             }),
         lights: match raw.lights {
             Some(lights) => lights

@@ -47,6 +47,8 @@ pub struct RawTextures {
     pub diffuse: Option<super::Texture>,
     /// The specular map.
     pub specular: Option<super::Texture>,
+    /// The tangent-space normal map.
+    pub normal: Option<super::Texture>,
 }
 
 /// A material as written.
