@@ -92,8 +92,12 @@ pub fn build(scene: &Scene, options: BuildOptions) -> Program {
 /// view of their texels.
 fn declare_textures(b: &mut Builder, scene: &Scene) -> Maps {
     use crate::lower::abi;
-    let mut declare = |texture: Option<&crate::spec::Texture>, name: &str, binding: u32| {
+    // The maps the scene has take dense bindings, in this order (`abi`).
+    let mut binding = abi::FIRST_TEXTURE_BINDING;
+    let mut declare = |texture: Option<&crate::spec::Texture>, name: &str| {
         texture.map(|t| {
+            binding += 1;
+            let binding = binding - 1;
             let [width, height] = t.size();
             let index = b.texture(crate::ir::Texture {
                 name: name.into(),
@@ -107,21 +111,10 @@ fn declare_textures(b: &mut Builder, scene: &Scene) -> Maps {
     };
     let textures = &scene.textures;
     Maps {
-        diffuse: declare(
-            textures.diffuse.as_ref(),
-            abi::DIFFUSE_MAP,
-            abi::DIFFUSE_MAP_BINDING,
-        ),
-        specular: declare(
-            textures.specular.as_ref(),
-            abi::SPECULAR_MAP,
-            abi::SPECULAR_MAP_BINDING,
-        ),
-        normal: declare(
-            textures.normal.as_ref(),
-            abi::NORMAL_MAP,
-            abi::NORMAL_MAP_BINDING,
-        ),
+        diffuse: declare(textures.diffuse.as_ref(), abi::DIFFUSE_MAP),
+        specular: declare(textures.specular.as_ref(), abi::SPECULAR_MAP),
+        normal: declare(textures.normal.as_ref(), abi::NORMAL_MAP),
+        bump: declare(textures.bump.as_ref(), abi::BUMP_MAP),
     }
 }
 
@@ -132,6 +125,7 @@ struct Maps {
     diffuse: Option<(u16, [u32; 2])>,
     specular: Option<(u16, [u32; 2])>,
     normal: Option<(u16, [u32; 2])>,
+    bump: Option<(u16, [u32; 2])>,
 }
 
 struct Lighting<'a> {
@@ -283,6 +277,9 @@ impl Lighting<'_> {
                 if let Some(map) = self.maps.normal {
                     n = self.normal_mapped(n, model_view, map);
                 }
+                if let Some(map) = self.maps.bump {
+                    n = self.bumped(n, model_view, map);
+                }
                 if two_side {
                     // One evaluation with the face's normal and material, not two.
                     let use_front = self.use_front();
@@ -346,21 +343,8 @@ impl Lighting<'_> {
     /// perpendicular to the normal, which the normal matrix carries.
     fn normal_mapped(&mut self, n: Handle, model_view: Handle, map: (u16, [u32; 2])) -> Handle {
         let fast = self.fast;
+        let (n, t, sign) = self.tangent_frame(n, model_view);
         let b = &mut self.b;
-        let tangent = b.push(Expr::Input(Input::Tangent));
-        let direction = b.swizzle(tangent, &[0, 1, 2]);
-        let zero = b.scalar(0.0);
-        let direction = b.compose(&[direction, zero]);
-        let eye_tangent = b.mul(model_view, direction);
-        let eye_tangent = b.swizzle(eye_tangent, &[0, 1, 2]);
-        let sign = b.swizzle(tangent, &[3]);
-        let frame = b.compose(&[eye_tangent, sign]);
-        let frame = b.push(Expr::Varying(frame));
-        let t = b.swizzle(frame, &[0, 1, 2]);
-        let t = normalize(b, t, fast);
-        let sign = b.swizzle(frame, &[3]);
-        // The exact tier has normalised n already; the Fast tier has not.
-        let n = if fast { normalize(b, n, true) } else { n };
         let across = cross(b, n, t);
         let bitangent = b.mul(across, sign);
         let texcoord = self.b.push(Expr::Input(Input::TexCoord));
@@ -385,18 +369,93 @@ impl Lighting<'_> {
         normalize(b, sum, fast)
     }
 
+    /// The fragment's tangent frame: `N̂`, `T̂` (the tangent carried to eye
+    /// space by the model-view, interpolated with its sign, normalised) and
+    /// the sign `w`.
+    fn tangent_frame(&mut self, n: Handle, model_view: Handle) -> (Handle, Handle, Handle) {
+        let fast = self.fast;
+        let b = &mut self.b;
+        let tangent = b.push(Expr::Input(Input::Tangent));
+        let direction = b.swizzle(tangent, &[0, 1, 2]);
+        let zero = b.scalar(0.0);
+        let direction = b.compose(&[direction, zero]);
+        let eye_tangent = b.mul(model_view, direction);
+        let eye_tangent = b.swizzle(eye_tangent, &[0, 1, 2]);
+        let sign = b.swizzle(tangent, &[3]);
+        let frame = b.compose(&[eye_tangent, sign]);
+        let frame = b.push(Expr::Varying(frame));
+        let t = b.swizzle(frame, &[0, 1, 2]);
+        let t = normalize(b, t, fast);
+        let sign = b.swizzle(frame, &[3]);
+        // The exact tier has normalised n already; the Fast tier has not.
+        let n = if fast { normalize(b, n, true) } else { n };
+        (n, t, sign)
+    }
+
+    /// The bump-mapped normal, Blinn's `N′ = N + h_u (N × T) + h_v (S × N)`
+    /// (`N′ = P′_u × P′_v` for `P′ = P + h N`; see `docs/spec-format.md`)
+    /// in the right-handed frame `S = T̂`, `T = N̂ × T̂`, `N = N̂`:
+    /// `h_u` is the height's slope along `+u`, `k (h[i+1, j] − h[i−1, j]) / 2`,
+    /// and `h_v` its slope along `N̂ × T̂`, which points towards `−v` when
+    /// `w = 1` and `+v` when `w = −1`: `−w k (h[i, j+1] − h[i, j−1]) / 2`,
+    /// with `h` the red channel and `k` the bump scale. Then normalised.
+    fn bumped(&mut self, n: Handle, model_view: Handle, map: (u16, [u32; 2])) -> Handle {
+        let fast = self.fast;
+        let (n, t, sign) = self.tangent_frame(n, model_view);
+        let texcoord = self.b.push(Expr::Input(Input::TexCoord));
+        let uv = self.b.push(Expr::Varying(texcoord));
+        let height = |l: &mut Self, offset: [f64; 2]| {
+            let texel = l.sample_at(map, uv, offset);
+            l.b.swizzle(texel, &[0])
+        };
+        let east = height(self, [1.0, 0.0]);
+        let west = height(self, [-1.0, 0.0]);
+        let south = height(self, [0.0, 1.0]);
+        let north = height(self, [0.0, -1.0]);
+        let b = &mut self.b;
+        let half_scale = b.scalar(0.5 * self.scene.textures.bump_scale);
+        let du = b.sub(east, west);
+        let h_u = b.mul(du, half_scale);
+        let dv = b.sub(south, north);
+        let dv = b.mul(dv, half_scale);
+        let minus_sign = b.unary(Unary::Neg, sign);
+        let h_v = b.mul(dv, minus_sign);
+        let tl = cross(b, n, t);
+        let n_cross_t = cross(b, n, tl);
+        let s_cross_n = cross(b, t, n);
+        let along_u = b.mul(n_cross_t, h_u);
+        let along_v = b.mul(s_cross_n, h_v);
+        let sum = b.add(n, along_u);
+        let sum = b.add(sum, along_v);
+        normalize(b, sum, fast)
+    }
+
     /// The texel of `texture` nearest `uv`, sampled at its centre:
     /// `(⌊uv · size⌋ + ½) · (1 / size)`. The sizes are powers of two, so
     /// both products are exact and the centre lies half a texel from every
     /// edge: the texel is the nearest one under any filter and any
     /// sub-texel precision (`docs/tolerances.md`, "Textures").
-    fn sample(&mut self, (texture, size): (u16, [u32; 2]), uv: Handle) -> Handle {
+    fn sample(&mut self, map: (u16, [u32; 2]), uv: Handle) -> Handle {
+        self.sample_at(map, uv, [0.0, 0.0])
+    }
+
+    /// [`Lighting::sample`] of the texel `offset` texels from the nearest
+    /// one (repeating), at its centre: `(⌊uv · size⌋ + offset + ½) / size`.
+    fn sample_at(
+        &mut self,
+        (texture, size): (u16, [u32; 2]),
+        uv: Handle,
+        offset: [f64; 2],
+    ) -> Handle {
         let [width, height] = size.map(f64::from);
         let b = &mut self.b;
         let size = b.push(Expr::Const(Const::vector([width, height, 0.0, 0.0], 2)));
         let scaled = b.mul(uv, size);
         let texel = b.unary(Unary::Floor, scaled);
-        let half = b.push(Expr::Const(Const::vector([0.5, 0.5, 0.0, 0.0], 2)));
+        let half = b.push(Expr::Const(Const::vector(
+            [0.5 + offset[0], 0.5 + offset[1], 0.0, 0.0],
+            2,
+        )));
         let centre = b.add(texel, half);
         let inverse = b.push(Expr::Const(Const::vector(
             [1.0 / width, 1.0 / height, 0.0, 0.0],

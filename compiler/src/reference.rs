@@ -89,6 +89,30 @@ pub fn shade_textured(
         let t = [0, 1, 2].map(|k| 2.0 * c[k] - 1.0);
         n = safe_normalize(add(add(scale(t[0], t_hat), scale(t[1], b)), scale(t[2], n)));
     }
+    // Blinn's bump mapping, N′ = N + h_u (N × T) + h_v (S × N), in the
+    // right-handed frame S = T̂, T = N̂ × T̂, N = N̂; the slopes are central
+    // differences of the height field's red channel, h_u along +u and h_v
+    // along N̂ × T̂, which is −v for w = 1 (B = w N̂ × T̂ points up the
+    // image) and +v for w = −1.
+    if let Some(map) = &scene.textures.bump {
+        let [tx, ty, tz, w] = surface.tangent;
+        let columns = [0, 1, 2].map(|c| [mv[c][0], mv[c][1], mv[c][2]]);
+        let s = safe_normalize(mul3(&columns, [tx, ty, tz]));
+        let t = cross(n, s);
+        let [width, height] = map.size().map(f64::from);
+        let (i, j) = (
+            (texcoord[0] * width).floor(),
+            (texcoord[1] * height).floor(),
+        );
+        let h = |di: f64, dj: f64| texel(map, [(i + di + 0.5) / width, (j + dj + 0.5) / height])[0];
+        let k = scene.textures.bump_scale;
+        let h_u = k * (h(1.0, 0.0) - h(-1.0, 0.0)) / 2.0;
+        let h_v = -w * k * (h(0.0, 1.0) - h(0.0, -1.0)) / 2.0;
+        n = safe_normalize(add(
+            add(n, scale(h_u, cross(n, t))),
+            scale(h_v, cross(s, n)),
+        ));
+    }
 
     // Two-sided lighting lights back faces with the back material and −n;
     // one-sided lighting lights them exactly like front faces.

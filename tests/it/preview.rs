@@ -360,3 +360,31 @@ fn a_normal_mapped_sphere_is_faceted() {
         a.len()
     );
 }
+
+#[test]
+fn a_bumped_sphere_shows_its_bumps() {
+    // bumped.ron's height field is a grid of round bumps: more than a
+    // fifth of the disc differs visibly from the smooth sphere, which has
+    // the same outline.
+    let bumped = spec("bumped.ron");
+    let Some(image) = render(&bumped, SIZE) else {
+        return;
+    };
+    let plain = Scene {
+        textures: Default::default(),
+        ..bumped
+    };
+    let smooth = render(&plain, SIZE).expect("rendered above");
+    let (a, b) = (disc(&image), disc(&smooth));
+    assert_eq!(a.len(), b.len());
+    let differ = a
+        .iter()
+        .zip(&b)
+        .filter(|((_, _, p), (_, _, q))| (luminance(*p) - luminance(*q)).abs() > 10.0)
+        .count();
+    assert!(
+        differ > a.len() / 5,
+        "{differ} of {} pixels differ",
+        a.len()
+    );
+}

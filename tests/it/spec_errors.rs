@@ -228,6 +228,13 @@ const CASES: &[Case] = &[
         Some("textures.diffuse"),
     ),
     case(
+        "normal_and_bump",
+        Kind::NormalAndBump,
+        6,
+        15,
+        Some("textures.bump"),
+    ),
+    case(
         "texture_missing_field",
         Kind::MissingField,
         4,

@@ -46,13 +46,21 @@ fn texture(rng: &mut Rng) -> Texture {
 fn textured_scene(rng: &mut Rng) -> Scene {
     let scene = random::scene(rng);
     let map = |rng: &mut Rng| rng.chance(0.6).then(|| texture(rng));
-    let (diffuse, specular, normal) = (map(rng), map(rng), map(rng));
+    let (diffuse, specular) = (map(rng), map(rng));
+    // At most one of a normal map and a bump map.
+    let (normal, bump) = match rng.below(3) {
+        0 => (Some(texture(rng)), None),
+        1 => (None, Some(texture(rng))),
+        _ => (None, None),
+    };
     Scene {
         shading: Shading::PerFragment,
         textures: Textures {
             diffuse,
             specular,
             normal,
+            bump,
+            bump_scale: rng.range(-4.0, 4.0),
         },
         ..scene
     }
@@ -121,6 +129,65 @@ fn interpreter_matches_reference_on_textured_scenes() {
     eprintln!("textured scenes: worst relative error {worst:e}");
     let mut rng = Rng::new(0x7e47_0002);
     check_against_reference(&spec("normal_mapped.ron"), &mut rng, 400);
+    check_against_reference(&spec("bumped.ron"), &mut rng, 400);
+}
+
+/// A one-light scene lit along `light` with a bump map: the red channel
+/// of the light's diffuse term at a surface facing +z, tangent +x with
+/// sign `w`, in the middle of the map.
+fn bump_lit(texels: Vec<[f64; 4]>, size: [u32; 2], light: [f64; 4], w: f64) -> f64 {
+    let mut scene = Scene {
+        shading: Shading::PerFragment,
+        scene_ambient: [0.0, 0.0, 0.0, 1.0],
+        lights: vec![lightc::Light {
+            position: light,
+            ..lightc::Light::gl_default(0)
+        }],
+        textures: Textures {
+            bump: Some(Texture::Texels { size, texels }),
+            ..Textures::default()
+        },
+        ..Scene::default()
+    };
+    scene.front.diffuse = [1.0; 4];
+    lightc::spec::check(&scene).expect("valid");
+    let compiled = lightc::compile(&scene, &Options::default()).expect("compiles");
+    compiled.eval_at(
+        &Sample {
+            position: [0.0; 3],
+            normal: [0.0, 0.0, 1.0],
+        },
+        &Surface {
+            texcoord: [0.5, 0.5],
+            tangent: [1.0, 0.0, 0.0, w],
+        },
+        Face::Front,
+        Precision::F64,
+        &compiled.default_uniforms(),
+    )[0]
+}
+
+#[test]
+fn bumps_tilt_the_normal_downhill() {
+    let grey = |h: f64| [h, 0.0, 0.0, 1.0];
+    let (x, minus_x) = ([1.0, 0.0, 0.0, 0.0], [-1.0, 0.0, 0.0, 0.0]);
+    let (y, minus_y) = ([0.0, 1.0, 0.0, 0.0], [0.0, -1.0, 0.0, 0.0]);
+    // Height rising along +u (columns): the normal leans towards −u = −x.
+    let ramp_u: Vec<[f64; 4]> = (0..4).map(|i| grey(f64::from(i) / 4.0)).collect();
+    assert!(bump_lit(ramp_u.clone(), [4, 1], minus_x, 1.0) > 0.1);
+    assert_eq!(bump_lit(ramp_u, [4, 1], x, 1.0), 0.0);
+    // Height rising along +v (rows). With w = 1, B = N̂ × T̂ = +y points
+    // towards −v (up the image), so +v is −y and the normal leans to +y;
+    // w = −1 mirrors the frame.
+    let ramp_v: Vec<[f64; 4]> = (0..4).map(|j| grey(f64::from(j) / 4.0)).collect();
+    assert!(bump_lit(ramp_v.clone(), [1, 4], y, 1.0) > 0.1);
+    assert_eq!(bump_lit(ramp_v.clone(), [1, 4], minus_y, 1.0), 0.0);
+    assert!(bump_lit(ramp_v.clone(), [1, 4], minus_y, -1.0) > 0.1);
+    assert_eq!(bump_lit(ramp_v, [1, 4], y, -1.0), 0.0);
+    // A flat height field leaves the facing normal: no light from the side.
+    let flat = vec![grey(0.5); 4];
+    assert_eq!(bump_lit(flat.clone(), [2, 2], x, 1.0), 0.0);
+    assert_eq!(bump_lit(flat, [2, 2], [0.0, 0.0, 1.0, 0.0], 1.0), 1.0);
 }
 
 #[test]

@@ -11,7 +11,7 @@
 //! | tangent, w = bitangent sign (normal-mapped scenes) | vertex input, location 3 | `vec4<f32>` |
 //! | `Transforms` | `@group(0) @binding(0)`, uniform | struct below |
 //! | `texture_sampler` (textured scenes) | `@group(1) @binding(0)` | `sampler` (nearest, repeat) |
-//! | each texture map (textured scenes) | `@group(1) @binding(1..)` | `texture_2d<f32>` |
+//! | each texture map (textured scenes) | `@group(1) @binding(1..)`, dense | `texture_2d<f32>` |
 //! | colour | fragment output, location 0 | `vec4<f32>` |
 //!
 //! `Transforms` (WGSL uniform layout, 176 bytes):
@@ -56,18 +56,20 @@ pub const TEXTURES_GROUP: u32 = 1;
 pub const SAMPLER_BINDING: u32 = 0;
 /// The sampler's variable name.
 pub const SAMPLER_VAR: &str = "texture_sampler";
-/// The diffuse map's binding in [`TEXTURES_GROUP`].
-pub const DIFFUSE_MAP_BINDING: u32 = 1;
+/// The first texture's binding in [`TEXTURES_GROUP`]: the maps a scene has
+/// take the bindings from here on, densely, in the order diffuse, specular,
+/// normal, bump. Dense bindings matter: wgpu's Vulkan backend renumbers a
+/// bind group layout's entries densely and rewrites the shaders it
+/// translates to match, which it cannot do for passthrough SPIR-V.
+pub const FIRST_TEXTURE_BINDING: u32 = 1;
 /// The diffuse map's variable name.
 pub const DIFFUSE_MAP: &str = "diffuse_map";
-/// The specular map's binding in [`TEXTURES_GROUP`].
-pub const SPECULAR_MAP_BINDING: u32 = 2;
 /// The specular map's variable name.
 pub const SPECULAR_MAP: &str = "specular_map";
-/// The normal map's binding in [`TEXTURES_GROUP`].
-pub const NORMAL_MAP_BINDING: u32 = 3;
 /// The normal map's variable name.
 pub const NORMAL_MAP: &str = "normal_map";
+/// The bump map's variable name.
+pub const BUMP_MAP: &str = "bump_map";
 /// The vertex output struct's name.
 pub const VERTEX_OUTPUT: &str = "VertexOutput";
 /// The clip-position member's name.

@@ -50,7 +50,9 @@ pub(crate) struct Source<'a> {
 ///    in [0, 1] (as an image's are: this also keeps every modulated term
 ///    finite), a `Texels(...)` map has `width × height` texels, and a scene
 ///    with a map is shaded `PerFragment` (the maps modulate the material
-///    inside the sum, per fragment).
+///    inside the sum, per fragment). A scene has at most one of a normal
+///    map and a bump map (each replaces the normal), and a finite
+///    `bump_scale`.
 pub fn check(scene: &Scene) -> Result<(), SpecError> {
     check_source(scene, None)
 }
@@ -250,10 +252,25 @@ impl Checker<'_> {
 
     fn textures(&self, scene: &Scene) -> Result<(), SpecError> {
         use super::Texture;
+        self.number(
+            "textures.bump_scale",
+            scene.textures.bump_scale,
+            Allowed::Any,
+        )?;
+        if scene.textures.normal.is_some() && scene.textures.bump.is_some() {
+            return Err(self.error(
+                Kind::NormalAndBump,
+                "textures.bump",
+                "textures.bump",
+                "textures has both a normal map and a bump map; each replaces the normal".into(),
+                "at most one of `normal` and `bump`",
+            ));
+        }
         let maps = [
             ("textures.diffuse", scene.textures.diffuse.as_ref()),
             ("textures.specular", scene.textures.specular.as_ref()),
             ("textures.normal", scene.textures.normal.as_ref()),
+            ("textures.bump", scene.textures.bump.as_ref()),
         ];
         for (name, texture) in maps {
             let Some(texture) = texture else { continue };

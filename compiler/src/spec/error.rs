@@ -49,6 +49,8 @@ pub enum SpecErrorKind {
     MissingField,
     /// A `Texels(...)` texture whose number of texels is not `width × height`.
     TexelCount,
+    /// A scene with both a normal map and a bump map.
+    NormalAndBump,
     /// A texture map in a scene that is not shaded per fragment.
     TextureNeedsPerFragment,
 }

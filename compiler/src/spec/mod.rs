@@ -191,7 +191,7 @@ pub struct Scene {
 
 /// The texture maps that modulate the material (`textures: (...)`), each
 /// optional. A scene with none compiles exactly as it would without the field.
-#[derive(Clone, Debug, PartialEq, Default)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Textures {
     /// The diffuse ("decal") map: its RGB modulates `a_cm` and `d_cm`, its
     /// alpha the material's alpha.
@@ -201,12 +201,34 @@ pub struct Textures {
     /// The tangent-space normal map: its RGB encodes the normal as
     /// `2 · rgb − 1` in the (tangent, bitangent, normal) frame.
     pub normal: Option<Texture>,
+    /// A height field (its red channel) that perturbs the normal by
+    /// Blinn's bump mapping, with slopes from texel differences.
+    pub bump: Option<Texture>,
+    /// The bump map's height scale: a texel value of 1 is `bump_scale`
+    /// texel widths high. Initially 1.
+    pub bump_scale: f64,
+}
+
+impl Default for Textures {
+    /// No maps, and a bump scale of 1.
+    fn default() -> Self {
+        Textures {
+            diffuse: None,
+            specular: None,
+            normal: None,
+            bump: None,
+            bump_scale: 1.0,
+        }
+    }
 }
 
 impl Textures {
     /// Whether the scene has any map.
     pub fn any(&self) -> bool {
-        self.diffuse.is_some() || self.specular.is_some() || self.normal.is_some()
+        self.diffuse.is_some()
+            || self.specular.is_some()
+            || self.normal.is_some()
+            || self.bump.is_some()
     }
 }
 

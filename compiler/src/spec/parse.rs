@@ -95,6 +95,8 @@ fn resolve(raw: RawScene) -> Scene {
                 diffuse: t.diffuse,
                 specular: t.specular,
                 normal: t.normal,
+                bump: t.bump,
+                bump_scale: t.bump_scale.unwrap_or(1.0),
             }),
         lights: match raw.lights {
             Some(lights) => lights

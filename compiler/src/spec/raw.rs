@@ -49,6 +49,10 @@ pub struct RawTextures {
     pub specular: Option<super::Texture>,
     /// The tangent-space normal map.
     pub normal: Option<super::Texture>,
+    /// The bump map's height field.
+    pub bump: Option<super::Texture>,
+    /// The bump map's height scale.
+    pub bump_scale: Option<f64>,
 }
 
 /// A material as written.

@@ -156,7 +156,7 @@ impl Shape {
             Shape::Column => "4 numbers `(a, b, c, d)`".into(),
             Shape::Params => "a list of field paths `[\"lights[0].position\", \"front.shininess\"]`".into(),
             Shape::ParamPath => format!("a string naming {}", super::param::ALLOWED_PATHS),
-            Shape::Textures => "texture maps `(diffuse: ..., specular: ..., normal: ...)`".into(),
+            Shape::Textures => "texture maps `(diffuse: ..., specular: ..., normal: ..., bump: ..., bump_scale: ...)`".into(),
             Shape::Texture => "`Checker(size: (w, h), a: colour, b: colour)`, `Gradient(size: (w, h), from: colour, to: colour)` or `Texels(size: (w, h), texels: [colour, ...])`".into(),
             Shape::TextureSize => "2 whole numbers `(width, height)`, each a power of two from 1 to 256".into(),
             Shape::Texel => "4 numbers `(r, g, b, a)`, each from 0 to 1".into(),
@@ -229,7 +229,8 @@ fn child(shape: Shape, step: Step<'_>) -> Option<Shape> {
             "textures" => Textures,
             _ => return None,
         },
-        (Textures, Step::Field("diffuse" | "specular" | "normal")) => Texture,
+        (Textures, Step::Field("diffuse" | "specular" | "normal" | "bump")) => Texture,
+        (Textures, Step::Field("bump_scale")) => any,
         (Texture, Step::Field(name)) => match name {
             "size" => TextureSize,
             "a" | "b" | "from" | "to" => Texel,

@@ -11,7 +11,7 @@ struct VertexOutput {
     vec4 varying2_;
     vec2 varying3_;
 };
-uniform sampler2D _group_1_binding_3_fs;
+uniform sampler2D _group_1_binding_1_fs;
 
 smooth in vec3 _vs2fs_location0;
 smooth in vec3 _vs2fs_location1;
@@ -34,7 +34,7 @@ void main() {
     float _e26 = max(max(_e21.x, _e21.y), _e21.z);
     bool _e27 = (_e26 > 0.0);
     vec3 _e32 = (_e27 ? normalize((_e20 / vec3((_e27 ? _e26 : 1.0)))) : _e18);
-    vec4 _e56 = textureLod(_group_1_binding_3_fs, vec2(((floor((varying3_ * vec2(16.0, 8.0))) + vec2(0.5)) * vec2(0.0625, 0.125))), 0.0);
+    vec4 _e56 = textureLod(_group_1_binding_1_fs, vec2(((floor((varying3_ * vec2(16.0, 8.0))) + vec2(0.5)) * vec2(0.0625, 0.125))), 0.0);
     vec3 _e60 = vec3(1.0);
     vec3 _e62 = ((_e56.xyz * 2.0) - _e60);
     vec3 _e70 = (((_e32 * _e62.x) + ((((_e19.yzx * _e32.zxy) - (_e19.zxy * _e32.yzx)) * varying2_.w) * _e62.y)) + (_e19 * _e62.z));

@@ -16,7 +16,7 @@ struct VertexOutput {
 var<uniform> transforms: Transforms;
 @group(1) @binding(0) 
 var texture_sampler: sampler;
-@group(1) @binding(3) 
+@group(1) @binding(1) 
 var normal_map: texture_2d<f32>;
 
 @vertex 
