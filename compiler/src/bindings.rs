@@ -90,10 +90,219 @@ pub fn rust_module(compiled: &Compiled, options: &BindingsOptions) -> Result<Str
     range_error(&mut out);
     uniforms(&mut out, compiled);
     helpers(&mut out, compiled);
+    textures(&mut out, compiled);
     if options.wgpu {
         wgpu_items(&mut out);
+        wgpu_texture_items(&mut out, compiled);
     }
     Ok(out.text)
+}
+
+/// A textured scene's texture ABI and texels (nothing for an untextured one).
+fn textures(out: &mut Out, compiled: &Compiled) {
+    let textures = &compiled.program().textures;
+    if textures.is_empty() {
+        return;
+    }
+    if uses_tangent(compiled) {
+        out.doc(
+            0,
+            "The tangent's location (`vec4<f32>`: object-space tangent along `+u`, and in `w`\nthe bitangent's sign, `B = w (N × T)`), after the texture coordinate in the\nsecond vertex buffer.",
+        );
+        out.line(
+            0,
+            &format!(
+                "pub const TANGENT_LOCATION: u32 = {};",
+                abi::TANGENT_LOCATION
+            ),
+        );
+    }
+    let items = [
+        (
+            "The texture coordinate's location (`vec2<f32>`), read from a second vertex\nbuffer (or any buffer: the shaders fix only the locations).",
+            "TEXCOORD_LOCATION: u32",
+            abi::TEXCOORD_LOCATION.to_string(),
+        ),
+        (
+            "The byte stride of the second vertex buffer: `[f32; 2]` texture coordinates,\nfollowed by `[f32; 4]` tangents when the shaders read them.",
+            "SURFACE_STRIDE: u64",
+            if uses_tangent(compiled) { "24" } else { "8" }.to_string(),
+        ),
+        (
+            "The bind group of the sampler and the textures.",
+            "TEXTURES_GROUP: u32",
+            abi::TEXTURES_GROUP.to_string(),
+        ),
+        (
+            "The sampler's binding in [`TEXTURES_GROUP`]: nearest filtering, repeat wrapping.",
+            "SAMPLER_BINDING: u32",
+            abi::SAMPLER_BINDING.to_string(),
+        ),
+    ];
+    for (doc, decl, value) in items {
+        out.doc(0, doc);
+        out.line(0, &format!("pub const {decl} = {value};"));
+    }
+    for t in textures {
+        let upper = t.name.to_uppercase();
+        out.doc(
+            0,
+            &format!("The binding of `{}` in [`TEXTURES_GROUP`].", t.name),
+        );
+        out.line(
+            0,
+            &format!("pub const {upper}_BINDING: u32 = {};", t.binding),
+        );
+        out.doc(0, &format!("`{}`'s `[width, height]` in texels.", t.name));
+        out.line(
+            0,
+            &format!(
+                "pub const {upper}_SIZE: [u32; 2] = [{}, {}];",
+                t.width, t.height
+            ),
+        );
+        out.doc(
+            0,
+            &format!(
+                "`{}`'s RGBA texels as the spec defines them, row-major from row 0\n(texture coordinate `v` near 0), for an `Rgba32Float` texture.",
+                t.name
+            ),
+        );
+        out.line(0, &format!("pub const {upper}_TEXELS: &[[f32; 4]] = &["));
+        for texel in &t.texels {
+            out.line(1, &format!("{},", f32_array(texel)));
+        }
+        out.line(0, "];");
+    }
+    out.blank();
+}
+
+/// Whether the shaders read the tangent attribute (a normal map).
+fn uses_tangent(compiled: &Compiled) -> bool {
+    compiled
+        .program()
+        .uses(&crate::ir::Expr::Input(crate::ir::Input::Tangent))
+}
+
+/// The wgpu layouts of a textured scene's second vertex buffer and texture group.
+fn wgpu_texture_items(out: &mut Out, compiled: &Compiled) {
+    let textures = &compiled.program().textures;
+    if textures.is_empty() {
+        return;
+    }
+    let tangent = uses_tangent(compiled);
+    out.blank();
+    out.doc(
+        0,
+        if tangent {
+            "The second vertex buffer's attributes: `Float32x2` at [`TEXCOORD_LOCATION`],\nthen `Float32x4` at [`TANGENT_LOCATION`]."
+        } else {
+            "The second vertex buffer's attribute: `Float32x2` at [`TEXCOORD_LOCATION`]."
+        },
+    );
+    let n = if tangent { 2 } else { 1 };
+    out.line(
+        0,
+        &format!("pub const SURFACE_ATTRIBUTES: [wgpu::VertexAttribute; {n}] = ["),
+    );
+    let mut attributes = vec![("Float32x2", 0, "TEXCOORD_LOCATION")];
+    if tangent {
+        attributes.push(("Float32x4", 8, "TANGENT_LOCATION"));
+    }
+    for (format, offset, location) in attributes {
+        out.line(1, "wgpu::VertexAttribute {");
+        out.line(2, &format!("format: wgpu::VertexFormat::{format},"));
+        out.line(2, &format!("offset: {offset},"));
+        out.line(2, &format!("shader_location: {location},"));
+        out.line(1, "},");
+    }
+    out.line(0, "];");
+    out.blank();
+    out.doc(
+        0,
+        "The second vertex buffer: per vertex, the texture coordinate (and the tangent,\nwhen the shaders read it), stride [`SURFACE_STRIDE`].",
+    );
+    out.line(
+        0,
+        "pub const fn surface_buffer_layout() -> wgpu::VertexBufferLayout<'static> {",
+    );
+    out.line(1, "wgpu::VertexBufferLayout {");
+    out.line(2, "array_stride: SURFACE_STRIDE,");
+    out.line(2, "step_mode: wgpu::VertexStepMode::Vertex,");
+    out.line(2, "attributes: &SURFACE_ATTRIBUTES,");
+    out.line(1, "}");
+    out.line(0, "}");
+    out.blank();
+    out.doc(
+        0,
+        "The format the texels are meant for: `f32` RGBA, stored exactly.",
+    );
+    out.line(
+        0,
+        "pub const TEXTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;",
+    );
+    out.blank();
+    out.doc(
+        0,
+        "The sampler: nearest filtering and repeat wrapping in every direction.",
+    );
+    out.line(
+        0,
+        "pub fn sampler_descriptor() -> wgpu::SamplerDescriptor<'static> {",
+    );
+    out.line(1, "wgpu::SamplerDescriptor {");
+    out.line(2, "label: Some(\"lightc nearest, repeat\"),");
+    for axis in ["u", "v", "w"] {
+        out.line(
+            2,
+            &format!("address_mode_{axis}: wgpu::AddressMode::Repeat,"),
+        );
+    }
+    out.line(2, "mag_filter: wgpu::FilterMode::Nearest,");
+    out.line(2, "min_filter: wgpu::FilterMode::Nearest,");
+    out.line(2, "mipmap_filter: wgpu::MipmapFilterMode::Nearest,");
+    out.line(2, "..Default::default()");
+    out.line(1, "}");
+    out.line(0, "}");
+    out.blank();
+    let n = textures.len() + 1;
+    out.doc(
+        0,
+        "The texture bind group layout's entries: the sampler at [`SAMPLER_BINDING`]\n(non-filtering), then each texture (`texture_2d<f32>`, unfilterable float), in\nbinding order.",
+    );
+    out.line(
+        0,
+        &format!(
+            "pub const fn texture_bind_group_layout_entries() -> [wgpu::BindGroupLayoutEntry; {n}] {{"
+        ),
+    );
+    out.line(1, "[");
+    out.line(2, "wgpu::BindGroupLayoutEntry {");
+    out.line(3, "binding: SAMPLER_BINDING,");
+    out.line(3, "visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,");
+    out.line(
+        3,
+        "ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::NonFiltering),",
+    );
+    out.line(3, "count: None,");
+    out.line(2, "},");
+    for t in textures {
+        out.line(2, "wgpu::BindGroupLayoutEntry {");
+        out.line(3, &format!("binding: {}_BINDING,", t.name.to_uppercase()));
+        out.line(3, "visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,");
+        out.line(3, "ty: wgpu::BindingType::Texture {");
+        out.line(
+            4,
+            "sample_type: wgpu::TextureSampleType::Float { filterable: false },",
+        );
+        out.line(4, "view_dimension: wgpu::TextureViewDimension::D2,");
+        out.line(4, "multisampled: false,");
+        out.line(3, "},");
+        out.line(3, "count: None,");
+        out.line(2, "},");
+    }
+    out.line(1, "]");
+    out.line(0, "}");
 }
 
 /// The generated text, line by line.
@@ -792,6 +1001,9 @@ fn parameter(out: &mut Out, scene: &Scene, param: Param) {
                 Range::Cutoff => format!("!((0.0..=90.0).contains(&{arg}) || {arg} == 180.0)"),
                 Range::NonNegative => format!("!{arg}.is_finite() || {arg} < 0.0"),
                 Range::Any => format!("!{arg}.is_finite()"),
+                Range::Unit | Range::TextureSize => {
+                    unreachable!("no runtime parameter is a texel or a texture size")
+                }
             };
             out.line(2, &format!("if {test} {{"));
             out.line(3, "return Err(RangeError {");

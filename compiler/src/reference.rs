@@ -47,7 +47,29 @@ const MIN_ATTENUATION_DENOMINATOR: f64 = 7.888609052210118e-31;
 /// `separate_specular`, the clamped primary plus the clamped specular sum,
 /// clamped again), and the material's diffuse alpha clamped to [0, 1].
 pub fn shade(scene: &Scene, position: [f64; 3], normal: [f64; 3], face: Face) -> [f64; 4] {
+    shade_textured(scene, position, normal, &crate::Surface::default(), face)
+}
+
+/// [`shade`] at a texture coordinate: the texture maps modulate the
+/// material first. The diffuse map's texel `T_d` multiplies `a_cm` and
+/// `d_cm` (RGB) and the clamped alpha; the specular map's `T_s` multiplies
+/// `s_cm`. A texel is the one nearest the coordinate, repeating: column
+/// `⌊u · width⌋ mod width`, row `⌊v · height⌋ mod height`.
+///
+/// A normal map replaces the (renormalised) normal `N̂` before the face
+/// is chosen: with the eye-space tangent `T = MV₃ₓ₃ · t_obj` normalised to
+/// `T̂`, the bitangent `B = w (N̂ × T̂)` (`w` the tangent's fourth
+/// component) and the texel's tangent-space normal `t = 2 rgb − 1`,
+/// `n′ = normalize(t.x T̂ + t.y B + t.z N̂)`.
+pub fn shade_textured(
+    scene: &Scene,
+    position: [f64; 3],
+    normal: [f64; 3],
+    surface: &crate::Surface,
+    face: Face,
+) -> [f64; 4] {
     let mv = &scene.model_view;
+    let texcoord = surface.texcoord;
 
     // The eye-space vertex V = (MV · (p, 1)).xyz; MV is affine, so w stays 1.
     let v = transform_point(mv, position);
@@ -57,6 +79,40 @@ pub fn shade(scene: &Scene, position: [f64; 3], normal: [f64; 3], face: Face) ->
     let mut n = mul3(&inverse_transpose3(mv), normal);
     if scene.normalize || scene.shading == Shading::PerFragment {
         n = safe_normalize(n);
+    }
+    if let Some(map) = &scene.textures.normal {
+        let [tx, ty, tz, w] = surface.tangent;
+        // The tangent lies in the surface: the model-view carries it.
+        let columns = [0, 1, 2].map(|c| [mv[c][0], mv[c][1], mv[c][2]]);
+        let t_hat = safe_normalize(mul3(&columns, [tx, ty, tz]));
+        let b = scale(w, cross(n, t_hat));
+        let c = texel(map, texcoord);
+        let t = [0, 1, 2].map(|k| 2.0 * c[k] - 1.0);
+        n = safe_normalize(add(add(scale(t[0], t_hat), scale(t[1], b)), scale(t[2], n)));
+    }
+    // Blinn's bump mapping, N′ = N + h_u (N × T) + h_v (S × N), in the
+    // right-handed frame S = T̂, T = N̂ × T̂, N = N̂; the slopes are central
+    // differences of the height field's red channel, h_u along +u and h_v
+    // along N̂ × T̂, which is −v for w = 1 (B = w N̂ × T̂ points up the
+    // image) and +v for w = −1.
+    if let Some(map) = &scene.textures.bump {
+        let [tx, ty, tz, w] = surface.tangent;
+        let columns = [0, 1, 2].map(|c| [mv[c][0], mv[c][1], mv[c][2]]);
+        let s = safe_normalize(mul3(&columns, [tx, ty, tz]));
+        let t = cross(n, s);
+        let [width, height] = map.size().map(f64::from);
+        let (i, j) = (
+            (texcoord[0] * width).floor(),
+            (texcoord[1] * height).floor(),
+        );
+        let h = |di: f64, dj: f64| texel(map, [(i + di + 0.5) / width, (j + dj + 0.5) / height])[0];
+        let k = scene.textures.bump_scale;
+        let h_u = k * (h(1.0, 0.0) - h(-1.0, 0.0)) / 2.0;
+        let h_v = -w * k * (h(0.0, 1.0) - h(0.0, -1.0)) / 2.0;
+        n = safe_normalize(add(
+            add(n, scale(h_u, cross(n, t))),
+            scale(h_v, cross(s, n)),
+        ));
     }
 
     // Two-sided lighting lights back faces with the back material and −n;
@@ -76,9 +132,20 @@ pub fn shade(scene: &Scene, position: [f64; 3], normal: [f64; 3], face: Face) ->
         [0.0, 0.0, 1.0]
     };
 
-    let a_cm = rgb(material.ambient);
-    let d_cm = rgb(material.diffuse);
-    let s_cm = rgb(material.specular);
+    // The maps' texels at the coordinate; white where there is no map.
+    let t_d = scene
+        .textures
+        .diffuse
+        .as_ref()
+        .map_or([1.0; 4], |t| texel(t, texcoord));
+    let t_s = scene
+        .textures
+        .specular
+        .as_ref()
+        .map_or([1.0; 4], |t| texel(t, texcoord));
+    let a_cm = mul(rgb(material.ambient), rgb(t_d));
+    let d_cm = mul(rgb(material.diffuse), rgb(t_d));
+    let s_cm = mul(rgb(material.specular), rgb(t_s));
     let e_cm = rgb(material.emission);
 
     // The light-independent terms: emission e_cm plus global ambient a_cm * a_cs.
@@ -189,12 +256,13 @@ pub fn shade(scene: &Scene, position: [f64; 3], normal: [f64; 3], face: Face) ->
         None => colour,
     };
 
-    // The alpha of c is the material's diffuse alpha, clamped to [0, 1].
+    // The alpha of c is the material's diffuse alpha, clamped to [0, 1],
+    // times the diffuse map's alpha.
     [
         colour[0],
         colour[1],
         colour[2],
-        material.diffuse[3].clamp(0.0, 1.0),
+        material.diffuse[3].clamp(0.0, 1.0) * t_d[3],
     ]
 }
 
@@ -207,6 +275,29 @@ fn fog_factor(fog: &Fog, c: f64) -> f64 {
         FogMode::Exp2 => (-(fog.density * c).powi(2)).exp(),
     };
     f.clamp(0.0, 1.0)
+}
+
+/// The texel of a map nearest `(u, v)`, from the pattern's definition
+/// (`docs/spec-format.md`, "Textures"), repeating in both directions.
+fn texel(texture: &crate::spec::Texture, [u, v]: [f64; 2]) -> [f64; 4] {
+    use crate::spec::Texture;
+    let [width, height] = texture.size().map(f64::from);
+    let i = (u * width).floor().rem_euclid(width);
+    let j = (v * height).floor().rem_euclid(height);
+    match texture {
+        Texture::Checker { a, b, .. } => {
+            if (i + j) % 2.0 == 0.0 {
+                *a
+            } else {
+                *b
+            }
+        }
+        Texture::Gradient { from, to, .. } => {
+            let t = if width > 1.0 { i / (width - 1.0) } else { 0.0 };
+            [0, 1, 2, 3].map(|c| from[c] + (to[c] - from[c]) * t)
+        }
+        Texture::Texels { texels, .. } => texels[(j * width + i) as usize],
+    }
 }
 
 /// GL's power for `(n ⊙ ĥ)^s_rm` and `(PV ⊙ ŝ)^s_rl`: `x^0` is 1 for every

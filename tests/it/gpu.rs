@@ -109,10 +109,12 @@ fn every_spec_in_both_frequencies_on_every_target() {
         let reports =
             gpu::validate_scene(&scene, &Options::default(), &options, &devices, &targets)
                 .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        // A textured spec is checked only as written: its maps need PerFragment.
+        let frequencies = if scene.textures.any() { 1 } else { 2 };
         assert_eq!(
             reports.len(),
-            2 * targets.len(),
-            "{}: every target that takes the tier × 2 frequencies",
+            frequencies * targets.len(),
+            "{}: every target that takes the tier × {frequencies} frequencies",
             path.display()
         );
         for report in &reports {

@@ -101,6 +101,8 @@ fn every_f16_node_holds_an_f16_value_in_the_f32_run() {
             let env = lightc::interp::Env {
                 position: position.map(|x| x as f32),
                 normal: normal.map(|x| x as f32),
+                texcoord: [0.0; 2],
+                tangent: [0.0; 4],
                 front_facing: true,
                 uniforms: compiled.default_uniforms().to::<f32>(),
             };
@@ -162,6 +164,8 @@ fn the_interpreter_lies_in_its_own_f16_bound() {
                 let env = lightc::interp::Env {
                     position: position.map(|x| x as f32),
                     normal: normal.map(|x| x as f32),
+                    texcoord: [0.0; 2],
+                    tangent: [0.0; 4],
                     front_facing,
                     uniforms: compiled.default_uniforms().to::<f32>(),
                 };

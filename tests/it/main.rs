@@ -14,5 +14,6 @@ mod reference;
 mod shapes;
 mod spec_errors;
 mod specialize;
+mod textures;
 mod trade;
 mod validators;

@@ -299,3 +299,92 @@ fn preview_materials_look_as_the_lecture_says() {
     );
     assert!(ebony.bright < 0.1, "ebony bright share {}", ebony.bright);
 }
+
+#[test]
+fn a_textured_sphere_shows_its_checker() {
+    // textured.ron's checker is yellow (r > b) and blue (b > r) squares,
+    // 8 round the equator and 4 from pole to pole: both colours show, and
+    // the same scene without maps has its grey material's hue (the second
+    // light is bluish, so r = g ≤ b).
+    let textured = spec("textured.ron");
+    let Some(image) = render(&textured, SIZE) else {
+        return;
+    };
+    let pixels = disc(&image);
+    let r = |c: &[u8; 3]| i32::from(c[0]);
+    let b = |c: &[u8; 3]| i32::from(c[2]);
+    let yellow = pixels.iter().filter(|(_, _, c)| r(c) > b(c) + 40).count();
+    let blue = pixels.iter().filter(|(_, _, c)| b(c) > r(c) + 40).count();
+    assert!(
+        yellow > pixels.len() / 5 && blue > pixels.len() / 5,
+        "{yellow} yellow and {blue} blue of {} pixels",
+        pixels.len()
+    );
+    let plain = Scene {
+        textures: Default::default(),
+        ..textured
+    };
+    let image = render(&plain, SIZE).expect("rendered above");
+    assert!(
+        disc(&image)
+            .iter()
+            .all(|(_, _, c)| c[0].abs_diff(c[1]) <= 1 && c[0] <= c[2]),
+        "an untextured grey sphere has r = g <= b"
+    );
+}
+
+#[test]
+fn a_normal_mapped_sphere_is_faceted() {
+    // normal_mapped.ron's map tilts alternate squares east and west: more
+    // than a fifth of the disc differs visibly from the unmapped sphere,
+    // and the outline is the same (a normal map moves no geometry).
+    let mapped = spec("normal_mapped.ron");
+    let Some(image) = render(&mapped, SIZE) else {
+        return;
+    };
+    let plain = Scene {
+        textures: Default::default(),
+        ..mapped
+    };
+    let flat = render(&plain, SIZE).expect("rendered above");
+    let (a, b) = (disc(&image), disc(&flat));
+    assert_eq!(a.len(), b.len());
+    let differ = a
+        .iter()
+        .zip(&b)
+        .filter(|((_, _, p), (_, _, q))| (luminance(*p) - luminance(*q)).abs() > 10.0)
+        .count();
+    assert!(
+        differ > a.len() / 5,
+        "{differ} of {} pixels differ",
+        a.len()
+    );
+}
+
+#[test]
+fn a_bumped_sphere_shows_its_bumps() {
+    // bumped.ron's height field is a grid of round bumps: more than a
+    // fifth of the disc differs visibly from the smooth sphere, which has
+    // the same outline.
+    let bumped = spec("bumped.ron");
+    let Some(image) = render(&bumped, SIZE) else {
+        return;
+    };
+    let plain = Scene {
+        textures: Default::default(),
+        ..bumped
+    };
+    let smooth = render(&plain, SIZE).expect("rendered above");
+    let (a, b) = (disc(&image), disc(&smooth));
+    assert_eq!(a.len(), b.len());
+    let differ = a
+        .iter()
+        .zip(&b)
+        .filter(|((_, _, p), (_, _, q))| (luminance(*p) - luminance(*q)).abs() > 10.0)
+        .count();
+    assert!(
+        differ > a.len() / 5,
+        "{differ} of {} pixels differ",
+        a.len()
+    );
+}

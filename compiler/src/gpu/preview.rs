@@ -116,6 +116,11 @@ impl Default for PreviewOptions {
 pub struct Mesh {
     /// Position and normal per vertex.
     pub vertices: Vec<Vertex>,
+    /// The texture coordinate and tangent per vertex: `u` along the
+    /// longitude, `v` from the north pole (0) to the south pole (1); the
+    /// tangent along `+u` with `w = 1`, so that `B = N × T` points north
+    /// (towards `−v`, up the texture image: glTF's `+y`).
+    pub surfaces: Vec<lightc_runtime::Surface>,
     /// Three indices per triangle.
     pub indices: Vec<u32>,
 }
@@ -123,11 +128,15 @@ pub struct Mesh {
 /// A unit sphere at the origin: `stacks` bands of latitude from the north
 /// pole (+y) down, `slices` of longitude, normals equal to positions, every
 /// triangle counter-clockwise seen from outside (the harness's front faces).
-/// The poles' degenerate triangles are left out.
+/// The poles' degenerate triangles are left out. Texture coordinates are
+/// `(j / slices, i / stacks)`: `u` turns once round the equator (the seam
+/// at φ = 0 has a vertex for each end), `v` runs from pole to pole; the
+/// tangents point east.
 pub fn sphere(stacks: u32, slices: u32) -> Mesh {
     use std::f64::consts::{PI, TAU};
     let (stacks, slices) = (stacks.max(2), slices.max(3));
     let mut vertices = Vec::with_capacity(((stacks + 1) * (slices + 1)) as usize);
+    let mut surfaces = Vec::with_capacity(vertices.capacity());
     for i in 0..=stacks {
         let theta = PI * f64::from(i) / f64::from(stacks);
         for j in 0..=slices {
@@ -144,6 +153,14 @@ pub fn sphere(stacks: u32, slices: u32) -> Mesh {
                 position: p,
                 normal: p,
             });
+            // ∂p/∂φ is along (−sin φ, 0, −cos φ): east, the way u grows.
+            surfaces.push(lightc_runtime::Surface {
+                texcoord: [
+                    (f64::from(j) / f64::from(slices)) as f32,
+                    (f64::from(i) / f64::from(stacks)) as f32,
+                ],
+                tangent: [-phi.sin() as f32, 0.0, -phi.cos() as f32, 1.0],
+            });
         }
     }
     let at = |i: u32, j: u32| i * (slices + 1) + j;
@@ -159,7 +176,11 @@ pub fn sphere(stacks: u32, slices: u32) -> Mesh {
             }
         }
     }
-    Mesh { vertices, indices }
+    Mesh {
+        vertices,
+        surfaces,
+        indices,
+    }
 }
 
 /// The preview's projection: a perspective of [`FOV_Y_DEGREES`] for a square
@@ -231,7 +252,20 @@ pub fn render(
         width: options.size,
         height: options.size,
     };
-    let pixels = gpu.render_triangles(&shaders, &mesh.vertices, &mesh.indices, &uniforms, size)?;
+    let textures = super::runtime_textures(compiled.program());
+    let pixels = if textures.is_empty() {
+        gpu.render_triangles(&shaders, &mesh.vertices, &mesh.indices, &uniforms, size)?
+    } else {
+        gpu.render_textured_triangles(
+            &shaders,
+            &mesh.vertices,
+            &mesh.surfaces,
+            &mesh.indices,
+            &uniforms,
+            &textures,
+            size,
+        )?
+    };
     let mut image = Image::new(size.width, size.height, BACKGROUND);
     for (i, rgba) in pixels.iter().enumerate() {
         if *rgba != lightc_runtime::CLEAR {

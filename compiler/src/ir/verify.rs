@@ -12,6 +12,8 @@
 //!    constants: at most 65504 in magnitude);
 //! 5. operands of one operation share one float precision; only
 //!    [`Expr::Convert`] changes it, and matrices are `f32`;
+//! 6. a sample names a declared texture whose texels fill its size, at a
+//!    `vec2<f32>` coordinate;
 //!
 //! and that `position` is a vertex-stage (or constant) `vec4<f32>` and
 //! `color` a `vec4<f32>`.
@@ -66,7 +68,21 @@ impl Program {
                     }
                     c.ty()
                 }
-                Expr::Input(_) => Type::VEC3,
+                Expr::Input(input) => input.ty(),
+                Expr::Sample { texture, coord } => {
+                    match self.textures.get(*texture as usize) {
+                        Some(tex)
+                            if tex.width > 0
+                                && tex.height > 0
+                                && tex.texels.len() == tex.width as usize * tex.height as usize => {
+                        }
+                        _ => return fail(format!("texture {texture} is not declared whole")),
+                    }
+                    if t(coord) != Type::Vector(2, Scalar::F32) {
+                        return fail("sample needs a vec2<f32> coordinate".into());
+                    }
+                    Type::VEC4
+                }
                 Expr::Builtin(_) => Type::BOOL,
                 Expr::Uniform(u) => {
                     if let super::Uniform::Param { index, width } = *u {

@@ -51,6 +51,14 @@ pub enum SpecErrorKind {
     DirectionalShape,
     /// Linear fog whose `end` equals its `start`.
     FogRange,
+    /// A required field left out (a texture pattern's fields are required).
+    MissingField,
+    /// A `Texels(...)` texture whose number of texels is not `width × height`.
+    TexelCount,
+    /// A scene with both a normal map and a bump map.
+    NormalAndBump,
+    /// A texture map in a scene that is not shaded per fragment.
+    TextureNeedsPerFragment,
 }
 
 /// The source line shown under a diagnostic, and where the caret goes on it.

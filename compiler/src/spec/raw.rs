@@ -37,6 +37,8 @@ pub struct RawScene {
     pub dynamic: Option<Vec<String>>,
     /// `GL_FOG`, with its mode and parameters.
     pub fog: Option<RawFog>,
+    /// The texture maps.
+    pub textures: Option<RawTextures>,
 }
 
 /// Fog as written.
@@ -53,6 +55,22 @@ pub struct RawFog {
     pub end: Option<f64>,
     /// `GL_FOG_COLOR`.
     pub color: Option<[f64; 4]>,
+}
+
+/// The texture maps as written.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(rename = "Textures", deny_unknown_fields)]
+pub struct RawTextures {
+    /// The diffuse map.
+    pub diffuse: Option<super::Texture>,
+    /// The specular map.
+    pub specular: Option<super::Texture>,
+    /// The tangent-space normal map.
+    pub normal: Option<super::Texture>,
+    /// The bump map's height field.
+    pub bump: Option<super::Texture>,
+    /// The bump map's height scale.
+    pub bump_scale: Option<f64>,
 }
 
 /// A material as written.
