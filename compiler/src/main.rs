@@ -406,8 +406,20 @@ fn run(command: Command) -> Result<(), Failure> {
         Command::Check { spec } => {
             let compiled = compile(&spec, &Options::default())?;
             let scene = compiled.scene();
+            // Only a textured scene's line names its maps.
+            let maps: Vec<&str> = compiled
+                .program()
+                .textures
+                .iter()
+                .map(|t| t.name.as_str())
+                .collect();
+            let maps = if maps.is_empty() {
+                String::new()
+            } else {
+                format!(", {}", maps.join(", "))
+            };
             let line = format!(
-                "ok: {}: {} light(s), {:?}, {:?}{}, {} IR nodes\n",
+                "ok: {}: {} light(s), {:?}, {:?}{}{maps}, {} IR nodes\n",
                 spec.display(),
                 scene.lights.len(),
                 scene.shading,
