@@ -125,6 +125,9 @@ enum Command {
         /// Lay the specs out side by side, each labelled with its file name.
         #[arg(long)]
         sheet: bool,
+        /// With --sheet, start a new row after this many specs (0: one row).
+        #[arg(long, default_value_t = 0)]
+        columns: usize,
         /// Which shaders to run: WGSL and SPIR-V on Vulkan, GLSL on GL.
         #[arg(long, value_enum, default_value = "wgsl")]
         target: PreviewTarget,
@@ -574,9 +577,17 @@ fn run(command: Command) -> Result<(), Failure> {
             output,
             size,
             sheet,
+            columns,
             target,
             spec_model_view,
-        } => preview(&specs, &output, size, sheet, target, spec_model_view),
+        } => preview(
+            &specs,
+            &output,
+            size,
+            Sheet { sheet, columns },
+            target,
+            spec_model_view,
+        ),
         #[cfg(feature = "gpu")]
         Command::Trade {
             spec,
@@ -742,6 +753,15 @@ fn validate(
 }
 
 /// `lightc preview`: renders each spec's sphere and writes one PNG, or with
+/// `--sheet` and `--columns`: whether several specs share one image, and
+/// how many go in a row.
+#[cfg(feature = "gpu")]
+#[derive(Clone, Copy)]
+struct Sheet {
+    sheet: bool,
+    columns: usize,
+}
+
 /// `--sheet` all of them side by side, labelled with their file names.
 /// Every spec is checked before a driver is opened; exit 1 for a bad spec,
 /// a driver that cannot be opened or an output that cannot be written.
@@ -750,7 +770,7 @@ fn preview(
     specs: &[PathBuf],
     output: &Path,
     size: u32,
-    sheet: bool,
+    Sheet { sheet, columns }: Sheet,
     target: PreviewTarget,
     spec_model_view: bool,
 ) -> Result<(), Failure> {
@@ -795,7 +815,7 @@ fn preview(
         Some((_, image)) if !sheet => image,
         Some(last) => {
             cells.push(last);
-            preview::sheet(&cells)
+            preview::sheet_in_rows(&cells, columns)
         }
         None => return Err(Failure::usage("no spec to preview")),
     };

@@ -359,6 +359,24 @@ pub fn sheet(cells: &[(String, Image)]) -> Image {
     out
 }
 
+/// [`sheet`] in rows of at most `columns` cells, stacked top to bottom
+/// and left-aligned on [`BACKGROUND`]; `columns = 0` is one row.
+pub fn sheet_in_rows(cells: &[(String, Image)], columns: usize) -> Image {
+    if columns == 0 || cells.len() <= columns {
+        return sheet(cells);
+    }
+    let rows: Vec<Image> = cells.chunks(columns).map(sheet).collect();
+    let width = rows.iter().map(|r| r.width).max().unwrap_or(1);
+    let height = rows.iter().map(|r| r.height).sum();
+    let mut out = Image::new(width, height, BACKGROUND);
+    let mut y = 0;
+    for row in &rows {
+        out.blit(row, 0, y);
+        y += row.height;
+    }
+    out
+}
+
 /// A tiny bitmap font: 5×7 glyphs for capitals, digits and a little
 /// punctuation, enough for file names. Other characters draw as `?`.
 pub mod font {
@@ -597,6 +615,25 @@ mod tests {
         // The label is centred: 'A' spans columns 17..22 of its cell.
         assert_eq!(out.pixel(17, 30 + 3 + 6), LABEL_COLOR);
         assert_eq!(out.pixel(16, 30 + 3 + 6), BACKGROUND);
+    }
+
+    #[test]
+    fn sheet_in_rows_wraps_after_the_given_number_of_cells() {
+        let cells: Vec<(String, Image)> = [[200, 0, 0], [0, 200, 0], [0, 0, 200]]
+            .into_iter()
+            .map(|c| ("a".to_string(), Image::new(40, 30, c)))
+            .collect();
+        let row = 30 + font::label_height(1);
+        let out = sheet_in_rows(&cells, 2);
+        assert_eq!((out.width, out.height), (80, 2 * row));
+        assert_eq!(out.pixel(0, 0), [200, 0, 0]);
+        assert_eq!(out.pixel(40, 0), [0, 200, 0]);
+        assert_eq!(out.pixel(0, row), [0, 0, 200]);
+        // Left-aligned: the second row's empty cell is background.
+        assert_eq!(out.pixel(40, row), BACKGROUND);
+        // 0 columns, or as many as there are cells, is one row.
+        assert_eq!(sheet_in_rows(&cells, 0), sheet(&cells));
+        assert_eq!(sheet_in_rows(&cells, 3), sheet(&cells));
     }
 
     #[test]
