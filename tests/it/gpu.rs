@@ -714,7 +714,14 @@ fn half_tier_shaders_pass_too() {
         let reports =
             gpu::validate_scene(&scene, &Options::default(), &options, &devices, &targets)
                 .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        assert_eq!(reports.len(), 4, "{}", path.display());
+        // A textured spec is checked only as written: its maps need PerFragment.
+        let frequencies = if scene.textures.any() { 1 } else { 2 };
+        assert_eq!(
+            reports.len(),
+            frequencies * targets.len(),
+            "{}",
+            path.display()
+        );
         for report in &reports {
             tally.add(&format!("{} (Half)", path.display()), report);
         }
