@@ -161,13 +161,31 @@ fn textures(out: &mut Out, compiled: &Compiled) {
                 t.width, t.height
             ),
         );
-        out.doc(
-            0,
-            &format!(
-                "`{}`'s RGBA texels as the spec defines them, row-major from row 0\n(texture coordinate `v` near 0), for an `Rgba32Float` texture.",
-                t.name
-            ),
-        );
+        if t.is_cube() {
+            out.doc(
+                0,
+                &format!(
+                    "`{}` is a cube map: this many layers, bound as a `Cube` view.",
+                    t.name
+                ),
+            );
+            out.line(0, &format!("pub const {upper}_LAYERS: u32 = {};", t.layers));
+            out.doc(
+                0,
+                &format!(
+                    "`{}`'s RGBA texels as the spec defines them: face after face\n(+x, -x, +y, -y, +z, -z, Vulkan's layer order), each row-major from row 0\n(face coordinate `t` near 0), for a 6-layer `Rgba32Float` texture.",
+                    t.name
+                ),
+            );
+        } else {
+            out.doc(
+                0,
+                &format!(
+                    "`{}`'s RGBA texels as the spec defines them, row-major from row 0\n(texture coordinate `v` near 0), for an `Rgba32Float` texture.",
+                    t.name
+                ),
+            );
+        }
         out.line(0, &format!("pub const {upper}_TEXELS: &[[f32; 4]] = &["));
         for texel in &t.texels {
             out.line(1, &format!("{},", f32_array(texel)));
@@ -295,7 +313,11 @@ fn wgpu_texture_items(out: &mut Out, compiled: &Compiled) {
             4,
             "sample_type: wgpu::TextureSampleType::Float { filterable: false },",
         );
-        out.line(4, "view_dimension: wgpu::TextureViewDimension::D2,");
+        if t.is_cube() {
+            out.line(4, "view_dimension: wgpu::TextureViewDimension::Cube,");
+        } else {
+            out.line(4, "view_dimension: wgpu::TextureViewDimension::D2,");
+        }
         out.line(4, "multisampled: false,");
         out.line(3, "},");
         out.line(3, "count: None,");

@@ -115,6 +115,21 @@ pub fn shade_textured(
         ));
     }
 
+    // Mirror reflection (before the face flips n, which R does not see):
+    // R = I − 2(I·N)N with I the unit direction from the eye to V.
+    let mirror = [0.0, 0.0, 0.0];
+    let mirror = match &scene.textures.environment {
+        Some(environment) => {
+            let i = safe_normalize(v);
+            let r = sub(i, scale(2.0 * dot(i, n), n));
+            mul(
+                rgb(scene.textures.reflectivity),
+                rgb(environment_texel(environment, r)),
+            )
+        }
+        None => mirror,
+    };
+
     // Two-sided lighting lights back faces with the back material and −n;
     // one-sided lighting lights them exactly like front faces.
     let material: &Material = if face == Face::Back && scene.two_side {
@@ -244,6 +259,13 @@ pub fn shade_textured(
     } else {
         clamp01(add(primary, secondary))
     };
+    // The environment's ρ ⊙ E is added to the clamped colour, and the sum
+    // clamped again (zero without an environment map: a no-op).
+    let colour = if scene.textures.environment.is_some() {
+        clamp01(add(colour, mirror))
+    } else {
+        colour
+    };
 
     // Fog (GL 2.1 §3.10): C' = f C + (1 - f) C_f on rgb, with f from the
     // eye-space distance |V| and C_f clamped to [0, 1] as glFog does.
@@ -298,6 +320,50 @@ fn texel(texture: &crate::spec::Texture, [u, v]: [f64; 2]) -> [f64; 4] {
         }
         Texture::Texels { texels, .. } => texels[(j * width + i) as usize],
     }
+}
+
+/// The texel of a cube map in direction `r`, by the Vulkan specification's
+/// "Cube Map Face Selection and Transformations": the major axis is the
+/// component of largest magnitude (ties: `z`, then `y`, then `x`), its sign
+/// picks the face, and the table gives
+///
+/// | face | sc | tc | ma |
+/// |---|---|---|---|
+/// | +x | −rz | −ry | rx |
+/// | −x | +rz | −ry | rx |
+/// | +y | +rx | +rz | ry |
+/// | −y | +rx | −rz | ry |
+/// | +z | +rx | −ry | rz |
+/// | −z | −rx | −ry | rz |
+///
+/// with `s = ½(sc/|ma| + 1)` and `t = ½(tc/|ma| + 1)`; the nearest texel
+/// is `(⌊s n⌋, ⌊t n⌋)` clamped to the face (`CLAMP_TO_EDGE`).
+pub fn environment_texel(environment: &crate::spec::Environment, r: Vec3) -> [f64; 4] {
+    let [rx, ry, rz] = r;
+    let faces = environment.faces();
+    let (face, sc, tc, ma) = if rz.abs() >= rx.abs() && rz.abs() >= ry.abs() {
+        if rz >= 0.0 {
+            (4, rx, -ry, rz)
+        } else {
+            (5, -rx, -ry, rz)
+        }
+    } else if ry.abs() >= rx.abs() {
+        if ry >= 0.0 {
+            (2, rx, rz, ry)
+        } else {
+            (3, rx, -rz, ry)
+        }
+    } else if rx >= 0.0 {
+        (0, -rz, -ry, rx)
+    } else {
+        (1, rz, -ry, rx)
+    };
+    let s = 0.5 * (sc / ma.abs() + 1.0);
+    let t = 0.5 * (tc / ma.abs() + 1.0);
+    let texture = &faces[face];
+    let n = f64::from(texture.size()[0]);
+    let centre = |c: f64| ((c * n).floor().clamp(0.0, n - 1.0) + 0.5) / n;
+    texel(texture, [centre(s), centre(t)])
 }
 
 /// GL's power for `(n ⊙ ĥ)^s_rm` and `(PV ⊙ ŝ)^s_rl`: `x^0` is 1 for every

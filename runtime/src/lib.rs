@@ -78,8 +78,9 @@ pub const SAMPLER_BINDING: u32 = 0;
 /// on the texture itself, which is what passthrough GLSL samples with).
 pub const TEXTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
 
-/// A 2D texture to bind at `binding` of [`TEXTURES_GROUP`], sampled with
-/// nearest filtering and repeat wrapping.
+/// A 2D texture (or, with 6 layers, a cube map) to bind at `binding` of
+/// [`TEXTURES_GROUP`], sampled with nearest filtering and repeat wrapping
+/// (a cube map clamps to the edge of each face, as Vulkan defines).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Texture {
     /// Its binding.
@@ -88,7 +89,11 @@ pub struct Texture {
     pub width: u32,
     /// Height in texels.
     pub height: u32,
-    /// RGBA texels, row-major from row 0 (texture coordinate `v` near 0).
+    /// 1 for a 2D texture; 6 for a cube map of square faces in Vulkan's
+    /// layer order `+x, −x, +y, −y, +z, −z` (bound as a cube view).
+    pub layers: u32,
+    /// RGBA texels, row-major from row 0 (texture coordinate `v` near 0),
+    /// layer after layer.
     pub texels: Vec<[f32; 4]>,
 }
 
@@ -499,7 +504,30 @@ impl Gpu {
                 "texture bindings must increase and leave {SAMPLER_BINDING} to the sampler"
             )));
         }
-        self.build_pipeline(shaders, topology, depth, Some(bindings))
+        let layout: Vec<(u32, bool)> = bindings.iter().map(|&b| (b, false)).collect();
+        self.build_pipeline(shaders, topology, depth, Some(&layout))
+    }
+
+    /// [`Gpu::textured_pipeline`] for `textures`' bindings, each bound as
+    /// a 2D view, or as a cube view for a texture of 6 layers.
+    pub fn textured_pipeline_for(
+        &self,
+        shaders: &Shaders,
+        topology: Topology,
+        depth: Depth,
+        textures: &[Texture],
+    ) -> Result<Pipeline, RuntimeError> {
+        let bindings: Vec<u32> = textures.iter().map(|t| t.binding).collect();
+        if bindings.windows(2).any(|w| w[0] >= w[1]) || bindings.contains(&SAMPLER_BINDING) {
+            return Err(RuntimeError::Mismatch(format!(
+                "texture bindings must increase and leave {SAMPLER_BINDING} to the sampler"
+            )));
+        }
+        let layout: Vec<(u32, bool)> = textures
+            .iter()
+            .map(|t| (t.binding, t.layers == 6))
+            .collect();
+        self.build_pipeline(shaders, topology, depth, Some(&layout))
     }
 
     fn build_pipeline(
@@ -507,7 +535,7 @@ impl Gpu {
         shaders: &Shaders,
         topology: Topology,
         depth: Depth,
-        textures: Option<&[u32]>,
+        textures: Option<&[(u32, bool)]>,
     ) -> Result<Pipeline, RuntimeError> {
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let entry = |name: &'static str| wgpu::PassthroughShaderEntryPoint {
@@ -606,16 +634,24 @@ impl Gpu {
                 ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::NonFiltering),
                 count: None,
             }];
-            entries.extend(bindings.iter().map(|&binding| wgpu::BindGroupLayoutEntry {
-                binding,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                    view_dimension: wgpu::TextureViewDimension::D2,
-                    multisampled: false,
-                },
-                count: None,
-            }));
+            entries.extend(
+                bindings
+                    .iter()
+                    .map(|&(binding, cube)| wgpu::BindGroupLayoutEntry {
+                        binding,
+                        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                        ty: wgpu::BindingType::Texture {
+                            sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                            view_dimension: if cube {
+                                wgpu::TextureViewDimension::Cube
+                            } else {
+                                wgpu::TextureViewDimension::D2
+                            },
+                            multisampled: false,
+                        },
+                        count: None,
+                    }),
+            );
             let layout = self
                 .device
                 .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -629,7 +665,7 @@ impl Gpu {
                     immediate_size: 0,
                 },
             ));
-            texture_layout = Some((layout, bindings.to_vec()));
+            texture_layout = Some((layout, bindings.iter().map(|&(b, _)| b).collect()));
         }
         let pipeline = self
             .device
@@ -1053,9 +1089,8 @@ impl Gpu {
         textures: &[Texture],
         size: Size,
     ) -> Result<Vec<[f32; 4]>, RuntimeError> {
-        let bindings: Vec<u32> = textures.iter().map(|t| t.binding).collect();
         let pipeline =
-            self.textured_pipeline(shaders, Topology::Triangles, Depth::Test, &bindings)?;
+            self.textured_pipeline_for(shaders, Topology::Triangles, Depth::Test, textures)?;
         let draw = Draw {
             uniforms: uniforms.to_vec(),
             range: 0..indices.len() as u32,
@@ -1093,13 +1128,19 @@ impl Gpu {
         });
         let mut views = Vec::with_capacity(textures.len());
         for t in textures {
-            if t.width == 0 || t.height == 0 || t.texels.len() != (t.width * t.height) as usize {
+            let cube = t.layers == 6;
+            if t.width == 0
+                || t.height == 0
+                || !(t.layers == 1 || (cube && t.width == t.height))
+                || t.texels.len() != (t.width * t.height * t.layers) as usize
+            {
                 return Err(RuntimeError::Mismatch(format!(
-                    "texture at binding {} has {} texels for {} × {}",
+                    "texture at binding {} has {} texels for {} × {} × {} layers (1, or 6 square faces)",
                     t.binding,
                     t.texels.len(),
                     t.width,
-                    t.height
+                    t.height,
+                    t.layers
                 )));
             }
             let bytes: Vec<u8> = t
@@ -1115,7 +1156,7 @@ impl Gpu {
                     size: wgpu::Extent3d {
                         width: t.width,
                         height: t.height,
-                        depth_or_array_layers: 1,
+                        depth_or_array_layers: t.layers,
                     },
                     mip_level_count: 1,
                     sample_count: 1,
@@ -1127,9 +1168,17 @@ impl Gpu {
                 wgpu::util::TextureDataOrder::LayerMajor,
                 &bytes,
             );
+            let dimension = if cube {
+                wgpu::TextureViewDimension::Cube
+            } else {
+                wgpu::TextureViewDimension::D2
+            };
             views.push((
                 t.binding,
-                texture.create_view(&wgpu::TextureViewDescriptor::default()),
+                texture.create_view(&wgpu::TextureViewDescriptor {
+                    dimension: Some(dimension),
+                    ..Default::default()
+                }),
             ));
         }
         let mut entries = vec![wgpu::BindGroupEntry {

@@ -61,6 +61,7 @@ fn textured_scene(rng: &mut Rng) -> Scene {
             normal,
             bump,
             bump_scale: rng.range(-4.0, 4.0),
+            ..Textures::default()
         },
         ..scene
     }

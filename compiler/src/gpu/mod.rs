@@ -541,18 +541,17 @@ impl Plan {
         let shaders = target.shaders(compiled)?;
         let mut report = Report::new(target, compiled.scene().shading);
         let textures = runtime_textures(compiled.program());
-        let bindings: Vec<u32> = textures.iter().map(|t| t.binding).collect();
         let mut pipelines: Vec<(Topology, lightc_runtime::Pipeline)> = Vec::new();
         for render in &self.renders {
             if !pipelines.iter().any(|(t, _)| *t == render.topology) {
                 let pipeline = if textures.is_empty() {
                     gpu.pipeline(&shaders, render.topology)?
                 } else {
-                    gpu.textured_pipeline(
+                    gpu.textured_pipeline_for(
                         &shaders,
                         render.topology,
                         lightc_runtime::Depth::Off,
-                        &bindings,
+                        &textures,
                     )?
                 };
                 pipelines.push((render.topology, pipeline));
@@ -659,6 +658,7 @@ pub fn runtime_textures(program: &crate::ir::Program) -> Vec<lightc_runtime::Tex
             binding: t.binding,
             width: t.width,
             height: t.height,
+            layers: t.layers,
             texels: t.texels.iter().map(|c| c.map(|x| x as f32)).collect(),
         })
         .collect()

@@ -897,6 +897,108 @@ pub fn sample(texture: &crate::ir::Texture, coord: [Interval; 2]) -> [Interval; 
     hull.unwrap_or([Interval::ANY; 4])
 }
 
+/// The relative error allowed in a GPU's own cube face coordinates
+/// `sc/|ma|` and `tc/|ma|`: the division's [`DIV_ULP`] plus one rounding
+/// each for the sign, the `+ 1` and the `½`, taken as 4 ulp of `f32`.
+/// Vulkan states no precision for this step; its texel-space effect,
+/// `n · 4 · 2⁻²³` ≤ 2⁻¹⁵ texel for `n` ≤ 256, is far below the half texel
+/// that separates a face centre (every direction the IR samples) from an edge.
+pub const CUBE_COORD_ULP: f64 = 4.0;
+
+/// The texels a GPU may read from cube map `texture` for a direction in
+/// `r`: every face whose axis may be the major one (Vulkan's selection,
+/// [`crate::ir::cube_face`]), and on each the hull of the texels the face
+/// coordinates may reach, widened like [`sample`]'s and clamped to the
+/// edge. A box that several faces may claim takes the hull of all their
+/// texels.
+pub fn sample_cube(texture: &crate::ir::Texture, r: [Interval; 3]) -> [Interval; 4] {
+    let n = texture.width;
+    let n_f = f64::from(n);
+    let all_faces = || -> [Interval; 4] { hull_texels(texture, &(0..6).collect::<Vec<_>>(), None) };
+    if r.iter().any(|c| !c.lo.is_finite() || !c.hi.is_finite()) {
+        return all_faces();
+    }
+    let low = |c: Interval| {
+        if c.lo > 0.0 {
+            c.lo
+        } else if c.hi < 0.0 {
+            -c.hi
+        } else {
+            0.0
+        }
+    };
+    let mut faces = Vec::new();
+    for axis in 0..3 {
+        let others = [(axis + 1) % 3, (axis + 2) % 3];
+        if others.iter().any(|&o| r[axis].magnitude() < low(r[o])) {
+            continue;
+        }
+        if r[axis].hi >= 0.0 {
+            faces.push(2 * axis as u32);
+        }
+        if r[axis].lo <= 0.0 {
+            faces.push(2 * axis as u32 + 1);
+        }
+    }
+    let [x, y, z] = r;
+    if faces.len() != 1 {
+        return hull_texels(texture, &faces, None);
+    }
+    let layer = faces[0];
+    let (sc, tc, ma) = match layer {
+        0 => (neg(z), neg(y), x),
+        1 => (z, neg(y), x),
+        2 => (x, z, y),
+        3 => (x, neg(z), y),
+        4 => (x, neg(y), z),
+        _ => (neg(x), neg(y), z),
+    };
+    let m = abs(ma);
+    if m.lo <= 0.0 {
+        return all_faces();
+    }
+    let quotient = |c: Interval| {
+        let q = [c.lo / m.lo, c.lo / m.hi, c.hi / m.lo, c.hi / m.hi];
+        let lo = q.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = q.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        (0.5 * (lo + 1.0), 0.5 * (hi + 1.0))
+    };
+    let reach = |(lo, hi): (f64, f64)| -> Vec<u32> {
+        let slack = SUBTEXEL + n_f * CUBE_COORD_ULP * ULP_RELATIVE;
+        let first = (lo * n_f - slack).floor().clamp(0.0, n_f - 1.0) as u32;
+        let last = (hi * n_f + slack).floor().clamp(0.0, n_f - 1.0) as u32;
+        (first..=last).collect()
+    };
+    let columns = reach(quotient(sc));
+    let rows = reach(quotient(tc));
+    hull_texels(texture, &[layer], Some((&columns, &rows)))
+}
+
+/// The hull of texels of `faces`: those at `columns × rows`, or all.
+fn hull_texels(
+    texture: &crate::ir::Texture,
+    faces: &[u32],
+    at: Option<(&[u32], &[u32])>,
+) -> [Interval; 4] {
+    let every: Vec<u32> = (0..texture.width).collect();
+    let (columns, rows) = at.unwrap_or((&every, &every));
+    let mut hull: Option<[Interval; 4]> = None;
+    for &layer in faces {
+        for &j in rows {
+            for &i in columns {
+                let texel = texture
+                    .layer_texel(layer, i, j)
+                    .map(|x| Interval::input(x as f32));
+                hull = Some(match hull {
+                    None => texel,
+                    Some(h) => std::array::from_fn(|c| h[c].hull(texel[c])),
+                });
+            }
+        }
+    }
+    hull.unwrap_or([Interval::ANY; 4])
+}
+
 /// The result of [`eval_all`]: every node's bound, and the comparisons
 /// that could go either way and were not forced.
 #[derive(Clone, Debug)]
@@ -933,10 +1035,13 @@ pub fn eval_all(
             Expr::Input(Input::Tangent) => Bound::Float(env.tangent.map(Interval::input), 4),
             Expr::Sample { texture, coord } => {
                 let (uv, _) = values[coord.index()].float();
-                Bound::Float(
-                    sample(&program.textures[texture as usize], [uv[0], uv[1]]),
-                    4,
-                )
+                let texture = &program.textures[texture as usize];
+                let texel = if texture.is_cube() {
+                    sample_cube(texture, [uv[0], uv[1], uv[2]])
+                } else {
+                    sample(texture, [uv[0], uv[1]])
+                };
+                Bound::Float(texel, 4)
             }
             Expr::Builtin(Builtin::FrontFacing) => Bound::Bool(if env.front_facing {
                 Truth::True

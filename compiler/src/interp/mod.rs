@@ -112,10 +112,13 @@ pub fn eval_all<R: Real>(
             Expr::Input(Input::Tangent) => Value::Float(env.tangent, 4),
             Expr::Sample { texture, coord } => {
                 let (uv, _) = values[coord.index()].float();
-                Value::Float(
-                    sample(&program.textures[texture as usize], [uv[0], uv[1]]),
-                    4,
-                )
+                let texture = &program.textures[texture as usize];
+                let texel = if texture.is_cube() {
+                    sample_cube(texture, [uv[0], uv[1], uv[2]])
+                } else {
+                    sample(texture, [uv[0], uv[1]])
+                };
+                Value::Float(texel, 4)
             }
             Expr::Builtin(Builtin::FrontFacing) => Value::Bool(env.front_facing),
             Expr::Uniform(Uniform::ModelView) => Value::mat4(env.uniforms.model_view),
@@ -248,6 +251,17 @@ pub fn sample<R: Real>(texture: &Texture, coord: [R; 2]) -> [R; 4] {
     let i = index(coord[0], texture.width);
     let j = index(coord[1], texture.height);
     texture.texel(i, j).map(R::of)
+}
+
+/// The texel of cube map `texture` in direction `r`: Vulkan's face
+/// selection ([`crate::ir::cube_face`]), then the nearest texel
+/// `(⌊s · n⌋, ⌊t · n⌋)` of that face, clamped to the edge (cube maps
+/// sample with `CLAMP_TO_EDGE`).
+pub fn sample_cube<R: Real>(texture: &Texture, r: [R; 3]) -> [R; 4] {
+    let (layer, s, t) = crate::ir::cube_face(r.map(|x| x.to_f64()));
+    let n = f64::from(texture.width);
+    let index = |c: f64| (c * n).floor().clamp(0.0, n - 1.0) as u32;
+    texture.layer_texel(layer, index(s), index(t)).map(R::of)
 }
 
 /// `Σ aᵢbᵢ` left to right, each product and partial sum rounded by `q`.

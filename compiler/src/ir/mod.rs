@@ -291,15 +291,81 @@ pub struct Texture {
     pub width: u32,
     /// Height in texels.
     pub height: u32,
-    /// RGBA texels, row-major from row 0 (`v` in `[0, 1/height)`), exact spec values.
+    /// 1 for a 2D texture, sampled at a `vec2` coordinate; 6 for a cube
+    /// map (square faces in Vulkan's layer order `+x, −x, +y, −y, +z, −z`),
+    /// sampled at a `vec3` direction with Vulkan's face selection
+    /// ([`cube_face`]).
+    pub layers: u32,
+    /// RGBA texels, row-major from row 0 (`v` in `[0, 1/height)`), exact
+    /// spec values; a cube's faces one after another.
     pub texels: Vec<[f64; 4]>,
 }
 
 impl Texture {
     /// The texel at column `i`, row `j`.
     pub fn texel(&self, i: u32, j: u32) -> [f64; 4] {
-        self.texels[j as usize * self.width as usize + i as usize]
+        self.layer_texel(0, i, j)
     }
+
+    /// The texel at column `i`, row `j` of layer (cube face) `layer`.
+    pub fn layer_texel(&self, layer: u32, i: u32, j: u32) -> [f64; 4] {
+        let (w, h) = (self.width as usize, self.height as usize);
+        self.texels[(layer as usize * h + j as usize) * w + i as usize]
+    }
+
+    /// Whether it is a cube map.
+    pub fn is_cube(&self) -> bool {
+        self.layers == 6
+    }
+}
+
+/// Vulkan's cube map face selection ("Cube Map Face Selection and
+/// Transformations"): the face (layer) and the face coordinates `(s, t)`
+/// of direction `r`.
+///
+/// The major axis is the component of largest magnitude; on a tie `z` wins
+/// over `y` and `x`, and `y` over `x`. Then, from the spec's table,
+///
+/// | major | layer | sc | tc | ma |
+/// |---|---|---|---|---|
+/// | +x | 0 | −rz | −ry | rx |
+/// | −x | 1 | +rz | −ry | rx |
+/// | +y | 2 | +rx | +rz | ry |
+/// | −y | 3 | +rx | −rz | ry |
+/// | +z | 4 | +rx | −ry | rz |
+/// | −z | 5 | −rx | −ry | rz |
+///
+/// and `s = ½(sc/|ma| + 1)`, `t = ½(tc/|ma| + 1)`. A zero direction
+/// selects `+z` with `s = t = ½` (Vulkan leaves it undefined; every IR
+/// direction sampled is a non-zero face centre).
+pub fn cube_face(r: [f64; 3]) -> (u32, f64, f64) {
+    let [x, y, z] = r;
+    let (ax, ay, az) = (x.abs(), y.abs(), z.abs());
+    let (layer, sc, tc, ma) = if az >= ax && az >= ay {
+        if z >= 0.0 {
+            (4, x, -y, z)
+        } else {
+            (5, -x, -y, z)
+        }
+    } else if ay >= ax {
+        if y >= 0.0 {
+            (2, x, z, y)
+        } else {
+            (3, x, -z, y)
+        }
+    } else if x >= 0.0 {
+        (0, -z, -y, x)
+    } else {
+        (1, z, -y, x)
+    };
+    if ma == 0.0 {
+        return (layer, 0.5, 0.5);
+    }
+    (
+        layer,
+        0.5 * (sc / ma.abs() + 1.0),
+        0.5 * (tc / ma.abs() + 1.0),
+    )
 }
 
 /// A fragment-stage built-in value.

@@ -102,8 +102,12 @@ impl fmt::Display for Program {
         for (index, t) in self.textures.iter().enumerate() {
             writeln!(
                 f,
-                "texture{index}: {}x{} @binding({}) = {}",
-                t.width, t.height, t.binding, t.name
+                "texture{index}: {}x{}{} @binding({}) = {}",
+                t.width,
+                t.height,
+                if t.is_cube() { " cube" } else { "" },
+                t.binding,
+                t.name
             )?;
         }
         for (i, node) in self.nodes.iter().enumerate() {

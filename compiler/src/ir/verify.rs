@@ -74,12 +74,21 @@ impl Program {
                         Some(tex)
                             if tex.width > 0
                                 && tex.height > 0
-                                && tex.texels.len() == tex.width as usize * tex.height as usize => {
-                        }
+                                && (tex.layers == 1
+                                    || (tex.layers == 6 && tex.width == tex.height))
+                                && tex.texels.len()
+                                    == tex.width as usize
+                                        * tex.height as usize
+                                        * tex.layers as usize => {}
                         _ => return fail(format!("texture {texture} is not declared whole")),
                     }
-                    if t(coord) != Type::Vector(2, Scalar::F32) {
-                        return fail("sample needs a vec2<f32> coordinate".into());
+                    let width = if self.textures[*texture as usize].is_cube() {
+                        3
+                    } else {
+                        2
+                    };
+                    if t(coord) != Type::Vector(width, Scalar::F32) {
+                        return fail(format!("sample needs a vec{width}<f32> coordinate"));
                     }
                     Type::VEC4
                 }

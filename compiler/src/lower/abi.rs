@@ -58,7 +58,7 @@ pub const SAMPLER_BINDING: u32 = 0;
 pub const SAMPLER_VAR: &str = "texture_sampler";
 /// The first texture's binding in [`TEXTURES_GROUP`]: the maps a scene has
 /// take the bindings from here on, densely, in the order diffuse, specular,
-/// normal, bump. Dense bindings matter: wgpu's Vulkan backend renumbers a
+/// normal, bump, environment. Dense bindings matter: wgpu's Vulkan backend renumbers a
 /// bind group layout's entries densely and rewrites the shaders it
 /// translates to match, which it cannot do for passthrough SPIR-V.
 pub const FIRST_TEXTURE_BINDING: u32 = 1;
@@ -70,6 +70,8 @@ pub const SPECULAR_MAP: &str = "specular_map";
 pub const NORMAL_MAP: &str = "normal_map";
 /// The bump map's variable name.
 pub const BUMP_MAP: &str = "bump_map";
+/// The environment cube map's variable name (a `texture_cube<f32>`).
+pub const ENVIRONMENT_MAP: &str = "environment_map";
 /// The vertex output struct's name.
 pub const VERTEX_OUTPUT: &str = "VertexOutput";
 /// The clip-position member's name.
@@ -246,7 +248,8 @@ pub(super) fn add_uniforms(
     )
 }
 
-/// Declares the sampler and one `texture_2d<f32>` per texture (in order),
+/// Declares the sampler and one `texture_2d<f32>` (`texture_cube<f32>` for
+/// a cube map) per texture (in order),
 /// or nothing for a program without textures.
 pub(super) fn add_textures(
     module: &mut Module,
@@ -291,7 +294,11 @@ pub(super) fn add_textures(
                 &t.name,
                 t.binding,
                 TypeInner::Image {
-                    dim: naga::ImageDimension::D2,
+                    dim: if t.is_cube() {
+                        naga::ImageDimension::Cube
+                    } else {
+                        naga::ImageDimension::D2
+                    },
                     arrayed: false,
                     class: naga::ImageClass::Sampled {
                         kind: naga::ScalarKind::Float,

@@ -336,13 +336,58 @@ impl Checker<'_> {
                 "at most one of `normal` and `bump`",
             ));
         }
-        let maps = [
-            ("textures.diffuse", scene.textures.diffuse.as_ref()),
-            ("textures.specular", scene.textures.specular.as_ref()),
-            ("textures.normal", scene.textures.normal.as_ref()),
-            ("textures.bump", scene.textures.bump.as_ref()),
+        for (c, &x) in scene.textures.reflectivity.iter().enumerate() {
+            self.number(&format!("textures.reflectivity[{c}]"), x, Allowed::Unit)?;
+        }
+        let mut maps: Vec<(String, Option<&Texture>)> = vec![
+            ("textures.diffuse".into(), scene.textures.diffuse.as_ref()),
+            ("textures.specular".into(), scene.textures.specular.as_ref()),
+            ("textures.normal".into(), scene.textures.normal.as_ref()),
+            ("textures.bump".into(), scene.textures.bump.as_ref()),
         ];
+        if let Some(environment) = &scene.textures.environment {
+            if scene.shading != super::Shading::PerFragment {
+                let name = "textures.environment";
+                return Err(self.error(
+                    Kind::TextureNeedsPerFragment,
+                    name,
+                    name,
+                    format!("{name} needs `shading: PerFragment`; this scene is shaded PerVertex"),
+                    "an environment map with `shading: PerFragment`: it is sampled per fragment",
+                ));
+            }
+            let faces = environment.faces();
+            let field = "textures.environment.faces";
+            if faces.len() != 6 {
+                return Err(self.error(
+                    Kind::CubeFaces,
+                    field,
+                    field,
+                    format!("{field} has {} faces, but a cube has 6", faces.len()),
+                    "exactly 6 faces, in the order +x, -x, +y, -y, +z, -z",
+                ));
+            }
+            let first = faces[0].size();
+            for (k, face) in faces.iter().enumerate() {
+                let size = face.size();
+                if size[0] != size[1] || size != first {
+                    let path = format!("{field}[{k}]");
+                    return Err(self.error(
+                        Kind::CubeFaces,
+                        &path,
+                        &path,
+                        format!(
+                            "{path} is {} × {}, but the faces of a cube are squares of one size ({} × {} for face 0)",
+                            size[0], size[1], first[0], first[1]
+                        ),
+                        "square faces (width = height), all the size of face 0",
+                    ));
+                }
+                maps.push((format!("{field}[{k}]"), Some(face)));
+            }
+        }
         for (name, texture) in maps {
+            let name = name.as_str();
             let Some(texture) = texture else { continue };
             let size = texture.size();
             for (k, &n) in size.iter().enumerate() {

@@ -59,6 +59,9 @@ pub enum SpecErrorKind {
     NormalAndBump,
     /// A texture map in a scene that is not shaded per fragment.
     TextureNeedsPerFragment,
+    /// A cube map without exactly six faces, or with faces that are not
+    /// squares of one size.
+    CubeFaces,
 }
 
 /// The source line shown under a diagnostic, and where the caret goes on it.

@@ -359,6 +359,12 @@ pub struct Textures {
     /// The bump map's height scale: a texel value of 1 is `bump_scale`
     /// texel widths high. Initially 1.
     pub bump_scale: f64,
+    /// An environment cube map, sampled by the reflection vector
+    /// `R = I − 2(I·N)N` and added to the lit colour.
+    pub environment: Option<Environment>,
+    /// The reflectivity colour that modulates the environment's RGB
+    /// (its alpha is unused). Initially `(1, 1, 1, 1)`.
+    pub reflectivity: [f64; 4],
 }
 
 impl Default for Textures {
@@ -370,6 +376,8 @@ impl Default for Textures {
             normal: None,
             bump: None,
             bump_scale: 1.0,
+            environment: None,
+            reflectivity: [1.0; 4],
         }
     }
 }
@@ -381,6 +389,29 @@ impl Textures {
             || self.specular.is_some()
             || self.normal.is_some()
             || self.bump.is_some()
+            || self.environment.is_some()
+    }
+}
+
+/// An environment map (`textures.environment`).
+#[derive(Clone, Debug, PartialEq, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum Environment {
+    /// A cube map: six square faces of one size, in Vulkan's layer order
+    /// `+x, −x, +y, −y, +z, −z`. Texel `(i, j)` of a face is at face
+    /// coordinates `s` in `[i/n, (i+1)/n)`, `t` in `[j/n, (j+1)/n)`.
+    Cube {
+        /// The six faces, each a square texture of the same size.
+        faces: Vec<Texture>,
+    },
+}
+
+impl Environment {
+    /// The cube's faces, `+x, −x, +y, −y, +z, −z`.
+    pub fn faces(&self) -> &[Texture] {
+        match self {
+            Environment::Cube { faces } => faces,
+        }
     }
 }
 

@@ -98,6 +98,8 @@ fn resolve(raw: RawScene) -> Scene {
                 normal: t.normal,
                 bump: t.bump,
                 bump_scale: t.bump_scale.unwrap_or(1.0),
+                environment: t.environment,
+                reflectivity: t.reflectivity.unwrap_or([1.0; 4]),
             }),
         lights: match raw.lights {
             Some(lights) => lights

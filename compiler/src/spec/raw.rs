@@ -71,6 +71,10 @@ pub struct RawTextures {
     pub bump: Option<super::Texture>,
     /// The bump map's height scale.
     pub bump_scale: Option<f64>,
+    /// The environment cube map.
+    pub environment: Option<super::Environment>,
+    /// The environment's reflectivity colour.
+    pub reflectivity: Option<[f64; 4]>,
 }
 
 /// A material as written.

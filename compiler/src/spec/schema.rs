@@ -54,6 +54,10 @@ pub(crate) enum Shape {
     Texel,
     /// A texture's list of texels.
     Texels,
+    /// `textures.environment`: `Cube(faces: [...])`.
+    Environment,
+    /// A cube map's six faces.
+    Faces,
     /// One number; `range` says which values are allowed.
     Number { range: Range },
 }
@@ -145,6 +149,8 @@ impl Shape {
             Shape::TextureSize => "a texture size",
             Shape::Texel => "a texel colour",
             Shape::Texels => "a list of texel colours",
+            Shape::Environment => "an environment map",
+            Shape::Faces => "a list of cube faces",
             Shape::Number { .. } => "a number",
         }
     }
@@ -172,11 +178,13 @@ impl Shape {
             Shape::Samples => format!("whole numbers of at least 1, at most {} samples in all", super::MAX_SAMPLES_PER_LIGHT),
             Shape::Params => "a list of field paths `[\"lights[0].position\", \"front.shininess\"]`".into(),
             Shape::ParamPath => format!("a string naming {}", super::param::ALLOWED_PATHS),
-            Shape::Textures => "texture maps `(diffuse: ..., specular: ..., normal: ..., bump: ..., bump_scale: ...)`".into(),
+            Shape::Textures => "texture maps `(diffuse: ..., specular: ..., normal: ..., bump: ..., bump_scale: ..., environment: ..., reflectivity: ...)`".into(),
             Shape::Texture => "`Checker(size: (w, h), a: colour, b: colour)`, `Gradient(size: (w, h), from: colour, to: colour)` or `Texels(size: (w, h), texels: [colour, ...])`".into(),
             Shape::TextureSize => "2 whole numbers `(width, height)`, each a power of two from 1 to 256".into(),
             Shape::Texel => "4 numbers `(r, g, b, a)`, each from 0 to 1".into(),
             Shape::Texels => "a list of `width × height` colours `[(r, g, b, a), ...]`, row by row".into(),
+            Shape::Environment => "`Cube(faces: [+x, -x, +y, -y, +z, -z])`, each face a square texture of one size".into(),
+            Shape::Faces => "a list of 6 square textures of one size, in the order +x, -x, +y, -y, +z, -z".into(),
             Shape::Number { range: Range::Any } => "a number, such as `1.0`".into(),
             Shape::Number { range } => format!("a number, {}", range.allowed()),
         }
@@ -257,6 +265,10 @@ fn child(shape: Shape, step: Step<'_>) -> Option<Shape> {
         },
         (Textures, Step::Field("diffuse" | "specular" | "normal" | "bump")) => Texture,
         (Textures, Step::Field("bump_scale")) => any,
+        (Textures, Step::Field("environment")) => Environment,
+        (Textures, Step::Field("reflectivity")) => Texel,
+        (Environment, Step::Field("faces")) => Faces,
+        (Faces, Step::Index(i)) if i < 6 => Texture,
         (Texture, Step::Field(name)) => match name {
             "size" => TextureSize,
             "a" | "b" | "from" | "to" => Texel,
