@@ -162,7 +162,11 @@ pub fn wgsl(lowered: &Lowered) -> Result<String, EmitError> {
 /// A SPIR-V 1.0 module holding both entry points.
 pub fn spirv(lowered: &Lowered, options: SpirvOptions) -> Result<Vec<u32>, EmitError> {
     use naga::back::spv::WriterFlags;
-    let mut flags = WriterFlags::LABEL_VARYINGS;
+    // `PointSize = 1` in the vertex stage: Vulkan leaves the size of a
+    // point undefined when the last pre-rasterisation stage does not write
+    // it (without maintenance5), and `lightc validate` draws point lists.
+    // wgpu forces it into every SPIR-V and GLSL module it writes, too.
+    let mut flags = WriterFlags::LABEL_VARYINGS | WriterFlags::FORCE_POINT_SIZE;
     if options.flip_y {
         flags |= WriterFlags::ADJUST_COORDINATE_SPACE;
     }
@@ -282,7 +286,9 @@ pub fn glsl(lowered: &Lowered, version: GlslVersion, stage: Stage) -> Result<Str
     }
     let options = glsl::Options {
         version: version.naga(),
-        writer_flags: glsl::WriterFlags::ADJUST_COORDINATE_SPACE,
+        // `gl_PointSize = 1`, as in the SPIR-V (see `spirv`).
+        writer_flags: glsl::WriterFlags::ADJUST_COORDINATE_SPACE
+            | glsl::WriterFlags::FORCE_POINT_SIZE,
         binding_map,
         zero_initialize_workgroup_memory: false,
     };

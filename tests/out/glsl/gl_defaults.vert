@@ -24,6 +24,7 @@ void main() {
     gl_Position = _tmp_return.clip_position;
     _vs2fs_location0 = _tmp_return.varying0_;
     gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);
+    gl_PointSize = 1.0;
     return;
 }
 

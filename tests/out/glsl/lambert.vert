@@ -28,6 +28,7 @@ void main() {
     _vs2fs_location0 = _tmp_return.varying0_;
     _vs2fs_location1 = _tmp_return.varying1_;
     gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);
+    gl_PointSize = 1.0;
     return;
 }
 

@@ -38,6 +38,7 @@ void main() {
     _vs2fs_location2 = _tmp_return.varying2_;
     _vs2fs_location3 = _tmp_return.varying3_;
     gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);
+    gl_PointSize = 1.0;
     return;
 }
 

@@ -33,6 +33,7 @@ void main() {
     _vs2fs_location1 = _tmp_return.varying1_;
     _vs2fs_location2 = _tmp_return.varying2_;
     gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);
+    gl_PointSize = 1.0;
     return;
 }
 
