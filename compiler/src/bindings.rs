@@ -47,6 +47,16 @@ impl Target {
         Target::Spirv,
         Target::Glsl(GlslVersion::Desktop(330)),
     ];
+
+    /// The default set for a scene of this accuracy tier: [`Target::DEFAULT`],
+    /// less GLSL for `Half`, which GLSL cannot express (asking for GLSL
+    /// explicitly is still an error that says so).
+    pub fn defaults_for(accuracy: crate::Accuracy) -> Vec<Target> {
+        Target::DEFAULT
+            .into_iter()
+            .filter(|t| accuracy != crate::Accuracy::Half || !matches!(t, Target::Glsl(_)))
+            .collect()
+    }
 }
 
 /// What [`rust_module`] generates.

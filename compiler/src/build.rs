@@ -36,7 +36,8 @@ use crate::{Options, Scene, SpecError};
 #[derive(Clone, Debug)]
 pub struct Builder {
     inputs: Vec<Input>,
-    targets: Vec<Target>,
+    /// `None`: each spec's [`Target::defaults_for`] its tier.
+    targets: Option<Vec<Target>>,
     out_dir: Option<PathBuf>,
     options: Options,
     wgpu: bool,
@@ -53,7 +54,7 @@ impl Default for Builder {
     fn default() -> Self {
         Builder {
             inputs: Vec::new(),
-            targets: Target::DEFAULT.to_vec(),
+            targets: None,
             out_dir: None,
             options: Options::default(),
             wgpu: true,
@@ -178,9 +179,10 @@ impl Builder {
         self
     }
 
-    /// The shaders each module embeds (default: [`Target::DEFAULT`]).
+    /// The shaders each module embeds (default: [`Target::DEFAULT`], less
+    /// GLSL for a spec in the `Half` tier: [`Target::defaults_for`]).
     pub fn targets(mut self, targets: &[Target]) -> Builder {
-        self.targets = targets.to_vec();
+        self.targets = Some(targets.to_vec());
         self
     }
 
@@ -276,7 +278,10 @@ impl Builder {
             let compiled = crate::compile(&scene, &self.options).map_err(internal)?;
             let options = BindingsOptions {
                 wgpu: self.wgpu,
-                targets: self.targets.clone(),
+                targets: self
+                    .targets
+                    .clone()
+                    .unwrap_or_else(|| Target::defaults_for(compiled.scene().accuracy)),
                 source_name,
             };
             let text = crate::bindings::rust_module(&compiled, &options)

@@ -73,7 +73,7 @@ enum Command {
         /// Leave out the wgpu items: the module then needs only bytemuck and glam.
         #[arg(long)]
         no_wgpu: bool,
-        /// The shaders to embed (default: all three).
+        /// The shaders to embed (default: all three, or WGSL and SPIR-V for `accuracy: Half`).
         #[arg(long = "target", value_enum, value_delimiter = ',')]
         targets: Vec<BindingsTarget>,
         /// The GLSL version of the embedded GLSL.
@@ -454,28 +454,31 @@ fn run(command: Command) -> Result<(), Failure> {
             glsl_version,
         } => {
             use lightc::bindings::{BindingsOptions, Target as Embed};
+            let compiled = compile(&spec, &Options::default())?;
+            // No --target: every target the scene's tier compiles to.
             let targets = if targets.is_empty() {
-                vec![
-                    BindingsTarget::Wgsl,
-                    BindingsTarget::Spirv,
-                    BindingsTarget::Glsl,
-                ]
+                Embed::defaults_for(compiled.scene().accuracy)
+                    .into_iter()
+                    .map(|t| match t {
+                        Embed::Glsl(_) => Embed::Glsl(glsl_version),
+                        other => other,
+                    })
+                    .collect()
             } else {
                 targets
-            };
-            let options = BindingsOptions {
-                wgpu: !no_wgpu,
-                targets: targets
                     .iter()
                     .map(|t| match t {
                         BindingsTarget::Wgsl => Embed::Wgsl,
                         BindingsTarget::Spirv => Embed::Spirv,
                         BindingsTarget::Glsl => Embed::Glsl(glsl_version),
                     })
-                    .collect(),
+                    .collect()
+            };
+            let options = BindingsOptions {
+                wgpu: !no_wgpu,
+                targets,
                 source_name: spec.file_name().map(|n| n.to_string_lossy().into_owned()),
             };
-            let compiled = compile(&spec, &Options::default())?;
             let text = lightc::bindings::rust_module(&compiled, &options)?;
             match output {
                 Some(path) => write_output(&path, text.as_bytes()),

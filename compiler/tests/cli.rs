@@ -206,6 +206,27 @@ fn half_tier_has_no_glsl() {
 }
 
 #[test]
+fn half_tier_bindings_leave_out_glsl_unless_asked() {
+    // With no --target, the bindings embed what the tier compiles to.
+    let out = lightc(&["bindings", "specs/half.ron"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(text.contains("pub const WGSL: &str") && text.contains("pub const SPIRV: &[u32]"));
+    assert!(!text.contains("GLSL_330_VERTEX"), "{text}");
+    // Asking for GLSL is the compiler's clear error.
+    let out = lightc(&["bindings", "specs/half.ron", "--target", "glsl"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        stderr(&out).contains("cannot be compiled to GLSL"),
+        "{}",
+        stderr(&out)
+    );
+    // Other tiers keep all three.
+    let out = lightc(&["bindings", "specs/brass.ron"]);
+    assert!(stdout(&out).contains("GLSL_330_VERTEX"));
+}
+
+#[test]
 fn glsl_needs_a_stage_or_an_output() {
     let out = lightc(&["compile", "specs/gl_defaults.ron", "--target", "glsl"]);
     assert_eq!(out.status.code(), Some(2));
