@@ -228,39 +228,20 @@ fn wgpu_texture_items(out: &mut Out, compiled: &Compiled) {
             "The second vertex buffer's attribute: `Float32x2` at [`TEXCOORD_LOCATION`]."
         },
     );
-    let n = if tangent { 2 } else { 1 };
-    out.line(
-        0,
-        &format!("pub const SURFACE_ATTRIBUTES: [wgpu::VertexAttribute; {n}] = ["),
-    );
     let mut attributes = vec![("Float32x2", 0, "TEXCOORD_LOCATION")];
     if tangent {
         attributes.push(("Float32x4", 8, "TANGENT_LOCATION"));
     }
-    for (format, offset, location) in attributes {
-        out.line(1, "wgpu::VertexAttribute {");
-        out.line(2, &format!("format: wgpu::VertexFormat::{format},"));
-        out.line(2, &format!("offset: {offset},"));
-        out.line(2, &format!("shader_location: {location},"));
-        out.line(1, "},");
-    }
-    out.line(0, "];");
-    out.blank();
-    out.doc(
-        0,
-        "The second vertex buffer: per vertex, the texture coordinate (and the tangent,\nwhen the shaders read it), stride [`SURFACE_STRIDE`].",
+    vertex_buffer(
+        out,
+        VertexBuffer {
+            attributes_const: "SURFACE_ATTRIBUTES",
+            attributes: &attributes,
+            layout_fn: "surface_buffer_layout",
+            layout_doc: "The second vertex buffer: per vertex, the texture coordinate (and the tangent,\nwhen the shaders read it), stride [`SURFACE_STRIDE`].",
+            stride_const: "SURFACE_STRIDE",
+        },
     );
-    out.line(
-        0,
-        "pub const fn surface_buffer_layout() -> wgpu::VertexBufferLayout<'static> {",
-    );
-    out.line(1, "wgpu::VertexBufferLayout {");
-    out.line(2, "array_stride: SURFACE_STRIDE,");
-    out.line(2, "step_mode: wgpu::VertexStepMode::Vertex,");
-    out.line(2, "attributes: &SURFACE_ATTRIBUTES,");
-    out.line(1, "}");
-    out.line(0, "}");
-    out.blank();
     out.doc(
         0,
         "The format the texels are meant for: `f32` RGBA, stored exactly.",
@@ -1137,39 +1118,76 @@ fn helpers(out: &mut Out, compiled: &Compiled) {
     out.blank();
 }
 
-fn wgpu_items(out: &mut Out) {
-    out.doc(
-        0,
-        "The vertex attributes of [`Vertex`]: position at location 0 and normal at\nlocation 1, both `Float32x3`.",
-    );
+/// A vertex buffer's wgpu items, as generated code: its attributes as a
+/// `const` array and a `const fn` returning its layout.
+struct VertexBuffer<'a> {
+    /// The array's name, e.g. `VERTEX_ATTRIBUTES`.
+    attributes_const: &'a str,
+    /// Each attribute's `wgpu::VertexFormat` variant, byte offset and
+    /// location constant.
+    attributes: &'a [(&'a str, u32, &'a str)],
+    /// The layout function's name, e.g. `vertex_buffer_layout`.
+    layout_fn: &'a str,
+    /// The layout function's doc comment.
+    layout_doc: &'a str,
+    /// The stride constant, e.g. `VERTEX_STRIDE`.
+    stride_const: &'a str,
+}
+
+/// Writes a [`VertexBuffer`]'s items; the caller writes the array's doc.
+fn vertex_buffer(out: &mut Out, buffer: VertexBuffer<'_>) {
     out.line(
         0,
-        "pub const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 2] = [",
+        &format!(
+            "pub const {}: [wgpu::VertexAttribute; {}] = [",
+            buffer.attributes_const,
+            buffer.attributes.len()
+        ),
     );
-    for (offset, location) in [(0, "POSITION_LOCATION"), (12, "NORMAL_LOCATION")] {
+    for (format, offset, location) in buffer.attributes {
         out.line(1, "wgpu::VertexAttribute {");
-        out.line(2, "format: wgpu::VertexFormat::Float32x3,");
+        out.line(2, &format!("format: wgpu::VertexFormat::{format},"));
         out.line(2, &format!("offset: {offset},"));
         out.line(2, &format!("shader_location: {location},"));
         out.line(1, "},");
     }
     out.line(0, "];");
     out.blank();
-    out.doc(
-        0,
-        "One interleaved vertex buffer of [`Vertex`] (stride 24). The shaders only\nfix the locations: two buffers of one attribute each work too.",
-    );
+    out.doc(0, buffer.layout_doc);
     out.line(
         0,
-        "pub const fn vertex_buffer_layout() -> wgpu::VertexBufferLayout<'static> {",
+        &format!(
+            "pub const fn {}() -> wgpu::VertexBufferLayout<'static> {{",
+            buffer.layout_fn
+        ),
     );
     out.line(1, "wgpu::VertexBufferLayout {");
-    out.line(2, "array_stride: VERTEX_STRIDE,");
+    out.line(2, &format!("array_stride: {},", buffer.stride_const));
     out.line(2, "step_mode: wgpu::VertexStepMode::Vertex,");
-    out.line(2, "attributes: &VERTEX_ATTRIBUTES,");
+    out.line(2, &format!("attributes: &{},", buffer.attributes_const));
     out.line(1, "}");
     out.line(0, "}");
     out.blank();
+}
+
+fn wgpu_items(out: &mut Out) {
+    out.doc(
+        0,
+        "The vertex attributes of [`Vertex`]: position at location 0 and normal at\nlocation 1, both `Float32x3`.",
+    );
+    vertex_buffer(
+        out,
+        VertexBuffer {
+            attributes_const: "VERTEX_ATTRIBUTES",
+            attributes: &[
+                ("Float32x3", 0, "POSITION_LOCATION"),
+                ("Float32x3", 12, "NORMAL_LOCATION"),
+            ],
+            layout_fn: "vertex_buffer_layout",
+            layout_doc: "One interleaved vertex buffer of [`Vertex`] (stride 24). The shaders only\nfix the locations: two buffers of one attribute each work too.",
+            stride_const: "VERTEX_STRIDE",
+        },
+    );
     out.doc(
         0,
         "The bind group layout's one entry: the uniform buffer at [`UNIFORMS_BINDING`],\nseen by both stages, at least [`UNIFORMS_SIZE`] bytes, no dynamic offset.",

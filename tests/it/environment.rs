@@ -10,17 +10,13 @@ use lightc::interp::Uniforms;
 use lightc::spec::{Environment, Texture, Textures};
 use lightc::{Face, Options, Precision, Sample, Scene, Shading, Surface, reference};
 use lightc_tests::random::{self, Rng};
+use lightc_tests::{relative_error, spec};
 
 use crate::gpu::devices;
 
 /// The interpreter and the reference compute in f64 and differ only by the
 /// order of roundings; the texel is the same one.
 const TOLERANCE: f64 = 1e-12;
-
-fn spec(name: &str) -> Scene {
-    let path = lightc_tests::workspace_root().join("specs").join(name);
-    lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"))
-}
 
 fn colour(rng: &mut Rng) -> [f64; 4] {
     [rng.unit(), rng.unit(), rng.unit(), rng.unit()]
@@ -174,16 +170,6 @@ fn mirrored_scene(rng: &mut Rng) -> Scene {
     }
 }
 
-fn error(got: [f64; 4], want: [f64; 4]) -> f64 {
-    got.iter()
-        .zip(want)
-        .map(|(g, w)| (g - w).abs() / w.abs().max(1.0))
-        .fold(
-            0.0,
-            |m, e| if e.is_nan() { f64::INFINITY } else { m.max(e) },
-        )
-}
-
 fn check_against_reference(scene: &Scene, rng: &mut Rng, samples: usize) -> f64 {
     lightc::spec::check(scene).unwrap_or_else(|e| panic!("{e}\n{scene:#?}"));
     let compiled = lightc::compile(scene, &Options::default()).expect("compiles");
@@ -204,7 +190,7 @@ fn check_against_reference(scene: &Scene, rng: &mut Rng, samples: usize) -> f64 
                 &uniforms,
             );
             let want = reference::shade_textured(scene, position, normal, &surface, face);
-            let e = error(got, want);
+            let e = relative_error(got, want);
             assert!(
                 e <= TOLERANCE,
                 "interpreter {got:?}, reference {want:?} (error {e:e}) at p={position:?} n={normal:?} {face:?}\n{scene:#?}"

@@ -6,13 +6,7 @@
 //! `f·e + (1 − f)·C_f` with `f` from the eye distance alone.
 
 use lightc::spec::{Fog, FogMode};
-use lightc::{Face, Material, Precision, Sample, Scene, Shading};
-
-/// The f64 interpreter meets the reference to rounding (`tests/it/reference.rs`).
-const F64_TOLERANCE: f64 = 1e-12;
-/// The f32 interpreter: `exp2` is correctly rounded there, and the distance
-/// and the blend add a few more roundings; 1e-6 is about 8 ULP at 1.
-const F32_TOLERANCE: f64 = 1e-6;
+use lightc::{Material, Sample, Scene};
 
 const EMISSION: [f64; 4] = [0.9, 0.5, 0.1, 0.75];
 const FOG_COLOUR: [f64; 4] = [0.2, 0.3, 0.4, 1.0];
@@ -21,11 +15,9 @@ fn scene(fog: Fog) -> Scene {
     Scene {
         scene_ambient: [0.0, 0.0, 0.0, 1.0],
         front: Material {
-            ambient: [0.0, 0.0, 0.0, 1.0],
             diffuse: [0.0, 0.0, 0.0, EMISSION[3]],
-            specular: [0.0, 0.0, 0.0, 1.0],
             emission: EMISSION,
-            shininess: 0.0,
+            ..Material::BLACK
         },
         lights: vec![],
         fog: Some(fog),
@@ -39,47 +31,17 @@ fn fogged(f: f64, fog_colour: [f64; 4]) -> [f64; 4] {
     [mix(0), mix(1), mix(2), EMISSION[3]]
 }
 
-/// Every evaluator, both frequencies, at eye-space `position`.
+/// Every evaluator, both frequencies, at eye-space `position`, within the
+/// guards' tolerances (`tests/it/guards.rs`): f64 to rounding, and f32
+/// within 1e-6, where `exp2` is correctly rounded and the distance and the
+/// blend add a few roundings.
 #[track_caller]
 fn check(name: &str, fog: Fog, position: [f64; 3], expected: [f64; 4]) {
-    let mut scene = scene(fog);
-    for shading in [Shading::PerVertex, Shading::PerFragment] {
-        scene.shading = shading;
-        let compiled = lightc::compile(&scene, &lightc::Options::default()).expect("compiles");
-        let sample = Sample {
-            position,
-            normal: [0.0, 0.0, 1.0],
-        };
-        for (who, got, tolerance) in [
-            (
-                "reference",
-                lightc::reference::shade(&scene, position, sample.normal, Face::Front),
-                F64_TOLERANCE,
-            ),
-            (
-                "interp f64",
-                compiled.eval(&sample, Face::Front, Precision::F64),
-                F64_TOLERANCE,
-            ),
-            (
-                "interp f32",
-                compiled.eval(&sample, Face::Front, Precision::F32),
-                F32_TOLERANCE,
-            ),
-        ] {
-            assert!(
-                got.iter().all(|c| c.is_finite()),
-                "{name}: {who} gave {got:?}"
-            );
-            let error = (0..4)
-                .map(|k| (got[k] - expected[k]).abs())
-                .fold(0.0, f64::max);
-            assert!(
-                error <= tolerance,
-                "{name} ({shading:?}): {who} gave {got:?}, expected {expected:?} (error {error:e})"
-            );
-        }
-    }
+    let sample = Sample {
+        position,
+        normal: [0.0, 0.0, 1.0],
+    };
+    crate::guards::check(name, scene(fog), sample, expected);
 }
 
 fn linear(start: f64, end: f64) -> Fog {

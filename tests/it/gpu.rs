@@ -92,6 +92,49 @@ impl Tally {
     }
 }
 
+/// Validates every spec in `specs/`, in `tier` when one is given (else as
+/// written), on every target that takes its tier and in both frequencies
+/// (a textured spec only as written: its maps need PerFragment), and adds
+/// each report to `tally`, labelled with the file name and `label`.
+fn validate_every_spec(
+    devices: &Devices,
+    options: &ValidateOptions,
+    compile: &Options,
+    tier: Option<lightc::Accuracy>,
+    label: &str,
+    tally: &mut Tally,
+) {
+    for path in lightc_tests::spec_paths() {
+        let mut scene = lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        if let Some(accuracy) = tier {
+            scene.accuracy = accuracy;
+        }
+        let targets = Target::accepting(scene.accuracy);
+        let reports = gpu::validate_scene(&scene, compile, options, devices, &targets)
+            .unwrap_or_else(|e| panic!("{} ({label}): {e}", path.display()));
+        let frequencies = if scene.textures.any() { 1 } else { 2 };
+        assert_eq!(
+            reports.len(),
+            frequencies * targets.len(),
+            "{} ({label}): every target that takes the tier × {frequencies} frequencies",
+            path.display()
+        );
+        let name = path.file_name().unwrap().to_string_lossy();
+        for report in &reports {
+            assert!(
+                report.samples > report.points,
+                "{name} ({label}): no triangle was drawn: {}",
+                report.summary()
+            );
+            if label.is_empty() {
+                tally.add(&name, report);
+            } else {
+                tally.add(&format!("{name} ({label})"), report);
+            }
+        }
+    }
+}
+
 #[test]
 fn every_spec_in_both_frequencies_on_every_target() {
     let Some(devices) = devices() else { return };
@@ -103,30 +146,14 @@ fn every_spec_in_both_frequencies_on_every_target() {
         both_shadings: true,
     };
     let mut tally = Tally::default();
-    for path in lightc_tests::spec_paths() {
-        let scene = lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
-        let targets = Target::accepting(scene.accuracy);
-        let reports =
-            gpu::validate_scene(&scene, &Options::default(), &options, &devices, &targets)
-                .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        // A textured spec is checked only as written: its maps need PerFragment.
-        let frequencies = if scene.textures.any() { 1 } else { 2 };
-        assert_eq!(
-            reports.len(),
-            frequencies * targets.len(),
-            "{}: every target that takes the tier × {frequencies} frequencies",
-            path.display()
-        );
-        for report in &reports {
-            assert!(
-                report.samples > report.points,
-                "{}: no triangle was drawn: {}",
-                path.display(),
-                report.summary()
-            );
-            tally.add(&path.file_name().unwrap().to_string_lossy(), report);
-        }
-    }
+    validate_every_spec(
+        &devices,
+        &options,
+        &Options::default(),
+        None,
+        "",
+        &mut tally,
+    );
     tally.finish("specs");
 }
 
@@ -211,16 +238,6 @@ fn two_hundred_random_scenes_on_every_target() {
     tally.finish("random scenes");
 }
 
-fn black() -> Material {
-    Material {
-        ambient: [0.0, 0.0, 0.0, 1.0],
-        diffuse: [0.0, 0.0, 0.0, 1.0],
-        specular: [0.0, 0.0, 0.0, 1.0],
-        emission: [0.0, 0.0, 0.0, 1.0],
-        shininess: 0.0,
-    }
-}
-
 fn white_light(position: [f64; 4]) -> Light {
     Light {
         position,
@@ -264,7 +281,7 @@ fn extremes() -> Vec<Extreme> {
     let shiny = Material {
         specular: [0.5, 0.5, 0.5, 1.0],
         shininess: 0.0,
-        ..black()
+        ..Material::BLACK
     };
     case(
         "0^0",
@@ -287,7 +304,7 @@ fn extremes() -> Vec<Extreme> {
             diffuse: [0.25, 0.25, 0.25, 1.0],
             specular: [0.5, 0.5, 0.5, 1.0],
             shininess,
-            ..black()
+            ..Material::BLACK
         };
         let c = 0.25 + specular;
         case(
@@ -304,7 +321,7 @@ fn extremes() -> Vec<Extreme> {
         diffuse: [1.0; 4],
         specular: [1.0; 4],
         shininess: 5.0,
-        ..black()
+        ..Material::BLACK
     };
     let at_vertex = Light {
         ambient: [0.25, 0.25, 0.25, 1.0],
@@ -322,7 +339,7 @@ fn extremes() -> Vec<Extreme> {
     );
     let magenta = Material {
         diffuse: [0.5, 0.0, 0.5, 1.0],
-        ..black()
+        ..Material::BLACK
     };
     let zero_k = Light {
         constant_attenuation: 0.0,
@@ -350,7 +367,7 @@ fn extremes() -> Vec<Extreme> {
     );
     let grey = Material {
         diffuse: [0.75, 0.75, 0.75, 1.0],
-        ..black()
+        ..Material::BLACK
     };
     for d in [1e20, 1e25, 1e30, 1e35] {
         case(
@@ -394,7 +411,7 @@ fn extremes() -> Vec<Extreme> {
     }
     let ambient = Material {
         ambient: [1.0; 4],
-        ..black()
+        ..Material::BLACK
     };
     let spot = |exponent: f64, cutoff: f64| Light {
         ambient: [0.5, 0.5, 0.5, 1.0],
@@ -563,15 +580,14 @@ fn everything_on_shaders_pass_too() {
         ..Options::default()
     };
     let mut tally = Tally::default();
-    for path in lightc_tests::spec_paths() {
-        let scene = lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
-        let targets = Target::accepting(scene.accuracy);
-        let reports = gpu::validate_scene(&scene, &compile, &options, &devices, &targets)
-            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        for report in &reports {
-            tally.add(&format!("{} (everything on)", path.display()), report);
-        }
-    }
+    validate_every_spec(
+        &devices,
+        &options,
+        &compile,
+        None,
+        "everything on",
+        &mut tally,
+    );
     tally.finish("everything-on specs");
 }
 
@@ -662,22 +678,17 @@ fn cheaper_tier_shaders_pass_too() {
         both_shadings: true,
     };
     let mut tally = Tally::default();
-    for (path, accuracy) in lightc_tests::spec_paths().into_iter().flat_map(|p| {
-        [lightc::Accuracy::Fast, lightc::Accuracy::Approximate].map(|a| (p.clone(), a))
-    }) {
-        let scene = lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
-        let scene = Scene { accuracy, ..scene };
-        let reports = gpu::validate_scene(
-            &scene,
-            &Options::default(),
-            &options,
+    for tier in [lightc::Accuracy::Fast, lightc::Accuracy::Approximate] {
+        assert_eq!(Target::accepting(tier), Target::ALL);
+        let label = format!("{tier:?}");
+        validate_every_spec(
             &devices,
-            &Target::ALL,
-        )
-        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        for report in &reports {
-            tally.add(&format!("{} ({accuracy:?})", path.display()), report);
-        }
+            &options,
+            &Options::default(),
+            Some(tier),
+            &label,
+            &mut tally,
+        );
     }
     tally.finish("Fast- and Approximate-tier specs");
 }
@@ -705,21 +716,14 @@ fn half_tier_shaders_pass_too() {
     let targets = Target::accepting(lightc::Accuracy::Half);
     assert_eq!(targets, [Target::Wgsl, Target::SpirV]);
     let mut tally = Tally::default();
-    for path in lightc_tests::spec_paths() {
-        let scene = lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"));
-        let scene = Scene {
-            accuracy: lightc::Accuracy::Half,
-            ..scene
-        };
-        let reports =
-            gpu::validate_scene(&scene, &Options::default(), &options, &devices, &targets)
-                .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        // A textured spec is checked only as written: its maps need PerFragment.
-        let frequencies = if scene.textures.any() { 1 } else { 2 };
-        assert_eq!(reports.len(), 2 * frequencies, "{}", path.display());
-        for report in &reports {
-            tally.add(&format!("{} (Half)", path.display()), report);
-        }
-    }
+    let tier = Some(lightc::Accuracy::Half);
+    validate_every_spec(
+        &devices,
+        &options,
+        &Options::default(),
+        tier,
+        "Half",
+        &mut tally,
+    );
     tally.finish("Half-tier specs");
 }

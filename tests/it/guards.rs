@@ -11,16 +11,6 @@ use lightc::{Face, Light, Material, Precision, Sample, Scene, Shading};
 const F32_TOLERANCE: f64 = 1e-6;
 const F64_TOLERANCE: f64 = 1e-12;
 
-fn black() -> Material {
-    Material {
-        ambient: [0.0, 0.0, 0.0, 1.0],
-        diffuse: [0.0, 0.0, 0.0, 1.0],
-        specular: [0.0, 0.0, 0.0, 1.0],
-        emission: [0.0, 0.0, 0.0, 1.0],
-        shininess: 0.0,
-    }
-}
-
 fn scene(front: Material, lights: Vec<Light>) -> Scene {
     Scene {
         scene_ambient: [0.0, 0.0, 0.0, 1.0],
@@ -32,7 +22,7 @@ fn scene(front: Material, lights: Vec<Light>) -> Scene {
 
 /// Checks every evaluator, in both shading frequencies, against `expected`.
 #[track_caller]
-fn check(name: &str, mut scene: Scene, sample: Sample, expected: [f64; 4]) {
+pub(crate) fn check(name: &str, mut scene: Scene, sample: Sample, expected: [f64; 4]) {
     for shading in [Shading::PerVertex, Shading::PerFragment] {
         scene.shading = shading;
         // Per-fragment renormalises; the guard cases all use unit normals.
@@ -83,7 +73,7 @@ fn shininess_zero_is_gl_zero_to_the_zero() {
     let front = Material {
         specular: [0.5, 0.5, 0.5, 1.0],
         shininess: 0.0,
-        ..black()
+        ..Material::BLACK
     };
     let s = std::f64::consts::FRAC_1_SQRT_2;
     let sample = Sample {
@@ -118,7 +108,7 @@ fn half_vector_zero_when_light_opposite_eye() {
             diffuse: [0.25, 0.25, 0.25, 1.0],
             specular: [0.5, 0.5, 0.5, 1.0],
             shininess,
-            ..black()
+            ..Material::BLACK
         };
         let sample = Sample {
             position: [0.0; 3],
@@ -142,7 +132,7 @@ fn light_at_the_vertex() {
         diffuse: [1.0, 1.0, 1.0, 1.0],
         specular: [1.0, 1.0, 1.0, 1.0],
         shininess: 5.0,
-        ..black()
+        ..Material::BLACK
     };
     let light = Light {
         ambient: [0.25, 0.25, 0.25, 1.0],
@@ -168,7 +158,7 @@ fn zero_attenuation_denominator() {
     // saturates what it reaches and multiplies zero terms to exactly zero.
     let front = Material {
         diffuse: [0.5, 0.0, 0.5, 1.0],
-        ..black()
+        ..Material::BLACK
     };
     let light = Light {
         constant_attenuation: 0.0,
@@ -206,7 +196,7 @@ fn huge_distances_do_not_overflow() {
     // |VP|² overflows f32 from 1.8e19 on; the direction must survive.
     let front = Material {
         diffuse: [0.75, 0.75, 0.75, 1.0],
-        ..black()
+        ..Material::BLACK
     };
     for d in [1e20, 1e25, 1e30, 1e35] {
         let sample = Sample {
@@ -250,7 +240,7 @@ fn tiny_distances_do_not_underflow() {
     // |VP|² underflows f32 below 1e-19; the direction must survive.
     let front = Material {
         diffuse: [0.75, 0.75, 0.75, 1.0],
-        ..black()
+        ..Material::BLACK
     };
     for d in [1e-20, 1e-30] {
         let sample = Sample {
@@ -272,7 +262,7 @@ fn spot_exactly_at_cutoff() {
     // the cone's plane, PV · ŝ = 0 = cos 90° exactly: inside (GL's ≥).
     let front = Material {
         ambient: [1.0, 1.0, 1.0, 1.0],
-        ..black()
+        ..Material::BLACK
     };
     let spot = |exponent: f64, cutoff: f64| Light {
         ambient: [0.5, 0.5, 0.5, 1.0],
@@ -337,7 +327,7 @@ fn zero_normal_with_normalize() {
     let front = Material {
         ambient: [0.5, 0.5, 0.5, 1.0],
         diffuse: [1.0; 4],
-        ..black()
+        ..Material::BLACK
     };
     let mut s = scene(front, vec![white_light([0.0, 0.0, 1.0, 0.0])]);
     s.normalize = true;
@@ -355,7 +345,7 @@ fn eye_at_the_vertex_with_local_viewer() {
     let front = Material {
         specular: [0.5, 0.5, 0.5, 1.0],
         shininess: 30.0,
-        ..black()
+        ..Material::BLACK
     };
     let mut s = scene(front, vec![white_light([0.0, 0.0, 1.0, 0.0])]);
     s.local_viewer = true;

@@ -333,22 +333,19 @@ fn a_textured_sphere_shows_its_checker() {
     );
 }
 
-#[test]
-fn a_normal_mapped_sphere_is_faceted() {
-    // normal_mapped.ron's map tilts alternate squares east and west: more
-    // than a fifth of the disc differs visibly from the unmapped sphere,
-    // and the outline is the same (a normal map moves no geometry).
-    let mapped = spec("normal_mapped.ron");
-    let Some(image) = render(&mapped, SIZE) else {
-        return;
-    };
+/// Renders `name` and the same scene without its maps: the outlines match
+/// (a map moves no geometry) and more than a fifth of the disc differs
+/// visibly. `None` when there is no adapter (the skip is reported).
+fn differs_from_its_unmapped_self(name: &str) -> Option<()> {
+    let mapped = spec(name);
+    let image = render(&mapped, SIZE)?;
     let plain = Scene {
         textures: Default::default(),
         ..mapped
     };
     let flat = render(&plain, SIZE).expect("rendered above");
     let (a, b) = (disc(&image), disc(&flat));
-    assert_eq!(a.len(), b.len());
+    assert_eq!(a.len(), b.len(), "{name}");
     let differ = a
         .iter()
         .zip(&b)
@@ -356,35 +353,20 @@ fn a_normal_mapped_sphere_is_faceted() {
         .count();
     assert!(
         differ > a.len() / 5,
-        "{differ} of {} pixels differ",
+        "{name}: {differ} of {} pixels differ",
         a.len()
     );
+    Some(())
+}
+
+#[test]
+fn a_normal_mapped_sphere_is_faceted() {
+    // normal_mapped.ron's map tilts alternate squares east and west.
+    differs_from_its_unmapped_self("normal_mapped.ron");
 }
 
 #[test]
 fn a_bumped_sphere_shows_its_bumps() {
-    // bumped.ron's height field is a grid of round bumps: more than a
-    // fifth of the disc differs visibly from the smooth sphere, which has
-    // the same outline.
-    let bumped = spec("bumped.ron");
-    let Some(image) = render(&bumped, SIZE) else {
-        return;
-    };
-    let plain = Scene {
-        textures: Default::default(),
-        ..bumped
-    };
-    let smooth = render(&plain, SIZE).expect("rendered above");
-    let (a, b) = (disc(&image), disc(&smooth));
-    assert_eq!(a.len(), b.len());
-    let differ = a
-        .iter()
-        .zip(&b)
-        .filter(|((_, _, p), (_, _, q))| (luminance(*p) - luminance(*q)).abs() > 10.0)
-        .count();
-    assert!(
-        differ > a.len() / 5,
-        "{differ} of {} pixels differ",
-        a.len()
-    );
+    // bumped.ron's height field is a grid of round bumps.
+    differs_from_its_unmapped_self("bumped.ron");
 }

@@ -11,6 +11,7 @@
 use lightc::reference;
 use lightc::{Face, Scene};
 use lightc_tests::random::{self, Coverage, Rng};
+use lightc_tests::relative_error;
 
 /// The per-component bound, relative to `max(1, |reference|)`.
 const TOLERANCE: f64 = 1e-12;
@@ -36,18 +37,6 @@ struct Failure {
     want: [f64; 4],
     /// The largest relative component error.
     error: f64,
-}
-
-/// The largest per-component error of `got` against `want`, relative to
-/// `max(1, |want|)`; NaN anywhere counts as infinitely wrong.
-fn relative_error(got: [f64; 4], want: [f64; 4]) -> f64 {
-    got.iter()
-        .zip(want)
-        .map(|(g, w)| {
-            let e = (g - w).abs() / w.abs().max(1.0);
-            if e.is_nan() { f64::INFINITY } else { e }
-        })
-        .fold(0.0, f64::max)
 }
 
 /// Compares the interpreter with the reference on `samples` random samples of

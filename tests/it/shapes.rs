@@ -19,10 +19,6 @@ fn parse(text: &str) -> Scene {
     spec::parse(text.as_bytes(), "shapes.ron").unwrap_or_else(|e| panic!("{e}"))
 }
 
-fn load(name: &str) -> Scene {
-    spec::load(&workspace_root().join("specs").join(name)).unwrap_or_else(|e| panic!("{e}"))
-}
-
 /// The largest component difference between two scenes' interpreted colours
 /// (f64) and their reference colours, over random samples and both faces.
 fn worst_difference(a: &Scene, b: &Scene) -> f64 {
@@ -65,7 +61,7 @@ fn worst_difference(a: &Scene, b: &Scene) -> f64 {
 
 #[test]
 fn a_one_sample_shape_is_its_point_light() {
-    let point = load("point_light.ron");
+    let point = lightc_tests::spec("point_light.ron");
     for shape in [
         "Area(u: (1.0, 0.0, 0.0), v: (0.0, 1.0, 0.0), samples: (1, 1))",
         "Linear(axis: (0.0, 0.0, 3.0), samples: 1)",
@@ -99,7 +95,7 @@ fn a_one_sample_shape_is_its_point_light() {
 fn an_area_light_is_its_grid_of_points() {
     // specs/area_12_points.ron writes out a 4 × 3 grid by hand: 0.6 wide,
     // 0.4 tall, centred at (0, 3, 2), each point with 1/12 of white.
-    let points = load("area_12_points.ron");
+    let points = lightc_tests::spec("area_12_points.ron");
     let area = parse(
         "Scene(
             shading: PerFragment,
@@ -167,8 +163,8 @@ fn the_shares_add_up_to_the_light() {
     // However a light is cut up, its samples carry its whole colour: at a
     // point far from the panel (where every sample is nearly as near and as
     // straight on), the area light's diffuse tends to the point light's.
-    let point = load("point_light.ron");
-    let area = load("area_light.ron");
+    let point = lightc_tests::spec("point_light.ron");
+    let area = lightc_tests::spec("area_light.ron");
     let far = |scene: &Scene| {
         let mut s = scene.clone();
         // Move the light 1e4 away along its own direction from the origin.

@@ -7,6 +7,7 @@ use lightc::interp::Uniforms;
 use lightc::spec::{Texture, Textures};
 use lightc::{Face, Options, Precision, Sample, Scene, Shading, Surface, reference};
 use lightc_tests::random::{self, Rng};
+use lightc_tests::{relative_error, spec};
 
 use crate::gpu::devices;
 
@@ -67,21 +68,6 @@ fn textured_scene(rng: &mut Rng) -> Scene {
     }
 }
 
-fn spec(name: &str) -> Scene {
-    let path = lightc_tests::workspace_root().join("specs").join(name);
-    lightc::spec::load(&path).unwrap_or_else(|e| panic!("{e}"))
-}
-
-fn error(got: [f64; 4], want: [f64; 4]) -> f64 {
-    got.iter()
-        .zip(want)
-        .map(|(g, w)| (g - w).abs() / w.abs().max(1.0))
-        .fold(
-            0.0,
-            |m, e| if e.is_nan() { f64::INFINITY } else { m.max(e) },
-        )
-}
-
 fn check_against_reference(scene: &Scene, rng: &mut Rng, samples: usize) -> f64 {
     lightc::spec::check(scene).unwrap_or_else(|e| panic!("{e}\n{scene:#?}"));
     let compiled = lightc::compile(scene, &Options::default()).expect("compiles");
@@ -108,7 +94,7 @@ fn check_against_reference(scene: &Scene, rng: &mut Rng, samples: usize) -> f64 
                 &uniforms,
             );
             let want = reference::shade_textured(scene, position, normal, &surface, face);
-            let e = error(got, want);
+            let e = relative_error(got, want);
             assert!(
                 e <= TOLERANCE,
                 "interpreter {got:?}, reference {want:?} (error {e:e}) at p={position:?} n={normal:?} uv={texcoord:?} {face:?}\n{scene:#?}"
@@ -222,7 +208,10 @@ fn a_flat_normal_map_changes_nothing() {
         let sample = Sample { position, normal };
         let want = plain.eval_at(&sample, &surface, Face::Front, Precision::F64, &uniforms);
         let got = compiled.eval_at(&sample, &surface, Face::Front, Precision::F64, &uniforms);
-        assert!(error(got, want) < 1e-12, "{got:?} against {want:?}");
+        assert!(
+            relative_error(got, want) < 1e-12,
+            "{got:?} against {want:?}"
+        );
     }
 }
 

@@ -12,11 +12,7 @@ use lightc::gpu::trade::{self, ONE_STEP, TradeOptions};
 use lightc::gpu::wobble::{self, WobbleOptions};
 use lightc::gpu::{Backend, extremes};
 use lightc::{Accuracy, Options, Scene, Shading};
-
-fn spec(name: &str) -> Scene {
-    let path = lightc_tests::workspace_root().join("specs").join(name);
-    lightc::spec::load(&path).expect("the spec loads")
-}
+use lightc_tests::spec;
 
 fn options(segments: &[u32]) -> TradeOptions {
     TradeOptions {

@@ -105,16 +105,6 @@ pub struct Extremes {
     pub rows: Vec<Row>,
 }
 
-fn black() -> Material {
-    Material {
-        ambient: [0.0, 0.0, 0.0, 1.0],
-        diffuse: [0.0, 0.0, 0.0, 1.0],
-        specular: [0.0, 0.0, 0.0, 1.0],
-        emission: [0.0, 0.0, 0.0, 1.0],
-        shininess: 0.0,
-    }
-}
-
 fn grey(c: f64) -> [f64; 4] {
     [c, c, c, 1.0]
 }
@@ -154,7 +144,7 @@ pub fn cases() -> Vec<Case> {
         diffuse: grey(0.25),
         specular: grey(0.5),
         shininess,
-        ..black()
+        ..Material::BLACK
     };
     case(
         "shininess 0, n.h = 0 (GL: 0^0 = 1)",
@@ -218,7 +208,7 @@ pub fn cases() -> Vec<Case> {
         diffuse: grey(1.0),
         specular: grey(1.0),
         shininess: 5.0,
-        ..black()
+        ..Material::BLACK
     };
     let at_vertex = Light {
         ambient: grey(0.25),
@@ -235,7 +225,7 @@ pub fn cases() -> Vec<Case> {
     // Distances from 1e-30 to 1e30.
     let diffuse = Material {
         diffuse: grey(0.75),
-        ..black()
+        ..Material::BLACK
     };
     for d in [1e-30, 1e-10, 1e10, 1e30] {
         case(
@@ -265,7 +255,7 @@ pub fn cases() -> Vec<Case> {
     // floor at d = 1e-20.
     let magenta = Material {
         diffuse: [0.5, 0.0, 0.5, 1.0],
-        ..black()
+        ..Material::BLACK
     };
     for d in [1.0, 1e-20] {
         let light = Light {
@@ -284,7 +274,7 @@ pub fn cases() -> Vec<Case> {
     // exponent 128.
     let ambient = Material {
         ambient: grey(1.0),
-        ..black()
+        ..Material::BLACK
     };
     let spot = |exponent: f64, cutoff: f64| Light {
         ambient: grey(0.5),
@@ -372,7 +362,7 @@ pub fn cases() -> Vec<Case> {
         diffuse: grey(0.2),
         specular: grey(0.1),
         shininess: 1.0,
-        ..black()
+        ..Material::BLACK
     };
     let oblique = || vec![white_light([1.0, 2.0, 3.0, 0.0])];
     for (normal, what) in [
@@ -434,7 +424,7 @@ pub fn cases() -> Vec<Case> {
                 diffuse: grey(0.9),
                 specular: grey(0.9),
                 shininess: 1.0,
-                ..black()
+                ..Material::BLACK
             },
             z_light(),
         )

@@ -102,6 +102,18 @@ pub struct Material {
     pub shininess: f64,
 }
 
+impl Material {
+    /// A material that reflects nothing and emits nothing (alphas 1): the
+    /// start for a case that lights one term at a time.
+    pub const BLACK: Material = Material {
+        ambient: [0.0, 0.0, 0.0, 1.0],
+        diffuse: [0.0, 0.0, 0.0, 1.0],
+        specular: [0.0, 0.0, 0.0, 1.0],
+        emission: [0.0, 0.0, 0.0, 1.0],
+        shininess: 0.0,
+    };
+}
+
 impl Default for Material {
     fn default() -> Self {
         Material {
