@@ -33,12 +33,12 @@ use std::fmt;
 
 use sha2::{Digest, Sha256};
 
-use crate::emit::{GlslVersion, SpirvOptions};
+use crate::emit::{GlslOptions, GlslVersion, SpirvOptions};
 use crate::ir::{
     Address, Binary, Builtin, Const, Expr, Filter, Handle, Input, Node, ParamDecl, Program,
     Sampler, SamplerDecl, Scalar, Texture, Type, Unary, Uniform,
 };
-use crate::lower::LowerOptions;
+use crate::lower::{ClipDepth, LowerOptions};
 use crate::{Options, Scene};
 
 /// The output a key is for: the shader text or binary one target gives.
@@ -96,22 +96,28 @@ pub(crate) fn of_lowering(
     target: Target,
 ) -> VariantKey {
     let mut w = Writer(Sha256::new());
-    w.str("lightc variant key 1");
+    w.str("lightc variant key 2");
     w.str(env!("CARGO_PKG_VERSION"));
     // `Options::specialize` is in the program already; only the
     // target's own options are added.
     let Options {
-        spirv: SpirvOptions { flip_y },
+        spirv,
+        glsl,
         specialize: _,
     } = *options;
     match target {
         Target::Wgsl => w.u8(0),
         Target::Spirv => {
+            let SpirvOptions { flip_y, point_size } = spirv;
             w.u8(1);
             w.bool(flip_y);
+            w.bool(point_size);
         }
         Target::Glsl(version) => {
+            let GlslOptions { flip_y, point_size } = glsl;
             w.u8(2);
+            w.bool(flip_y);
+            w.bool(point_size);
             match version {
                 GlslVersion::Desktop(v) => {
                     w.u8(0);
@@ -125,7 +131,11 @@ pub(crate) fn of_lowering(
         }
     }
     w.program(program);
-    let LowerOptions { overrides } = lowering;
+    let LowerOptions { depth, overrides } = lowering;
+    w.u8(match depth {
+        ClipDepth::ZeroToOne => 0,
+        ClipDepth::MinusOneToOne => 1,
+    });
     w.len(overrides.len());
     overrides.iter().for_each(|&i| w.u32(i.into()));
     VariantKey(w.0.finalize().into())
@@ -449,10 +459,21 @@ mod tests {
     fn the_target_and_only_its_options_are_in_the_key() {
         let scene = Scene::default();
         let flipped = Options {
-            spirv: SpirvOptions { flip_y: true },
+            spirv: SpirvOptions {
+                flip_y: true,
+                point_size: false,
+            },
+            ..Options::default()
+        };
+        let gl_flipped = Options {
+            glsl: GlslOptions {
+                flip_y: true,
+                point_size: false,
+            },
             ..Options::default()
         };
         let plain = Options::default();
+        let glsl = Target::Glsl(GlslVersion::Desktop(330));
         assert_eq!(
             VariantKey::new(&scene, &plain, Target::Wgsl),
             VariantKey::new(&scene, &flipped, Target::Wgsl)
@@ -460,6 +481,18 @@ mod tests {
         assert_ne!(
             VariantKey::new(&scene, &plain, Target::Spirv),
             VariantKey::new(&scene, &flipped, Target::Spirv)
+        );
+        assert_eq!(
+            VariantKey::new(&scene, &plain, glsl),
+            VariantKey::new(&scene, &flipped, glsl)
+        );
+        assert_ne!(
+            VariantKey::new(&scene, &plain, glsl),
+            VariantKey::new(&scene, &gl_flipped, glsl)
+        );
+        assert_eq!(
+            VariantKey::new(&scene, &plain, Target::Spirv),
+            VariantKey::new(&scene, &gl_flipped, Target::Spirv)
         );
         assert_ne!(
             VariantKey::new(&scene, &plain, Target::Wgsl),

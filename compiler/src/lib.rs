@@ -90,7 +90,7 @@ pub mod texture;
 pub mod uber;
 
 pub use cache::{Cache, CacheOptions, Lookup};
-pub use emit::{EmitError, GlslVersion, SpirvOptions, Stage};
+pub use emit::{EmitError, GlslOptions, GlslVersion, SpirvOptions, Stage};
 pub use key::VariantKey;
 pub use lighting::Specialize;
 pub use lower::LowerError;
@@ -152,6 +152,8 @@ impl Default for Surface {
 pub struct Options {
     /// SPIR-V output options.
     pub spirv: SpirvOptions,
+    /// GLSL output options.
+    pub glsl: GlslOptions,
     /// How far the shader is specialised to its scene; `Specialize::None`
     /// is the everything-on baseline.
     pub specialize: Specialize,
@@ -181,6 +183,9 @@ pub struct Compiled {
     lowering: lower::LowerOptions,
     /// The spec's texels, made when first asked for (the shaders need none).
     textures: std::sync::OnceLock<interp::Textures>,
+    /// The module lowered to GL's clip depth, for GL-convention GLSL:
+    /// lowered on first use, so that WGSL and SPIR-V users never pay for it.
+    gl_lowered: std::sync::OnceLock<Result<lower::Lowered, String>>,
 }
 
 /// Compiles a scene to its IR and a validated naga module.
@@ -214,6 +219,7 @@ pub fn compile_program(
         lowered,
         lowering: lower::LowerOptions::default(),
         textures: std::sync::OnceLock::new(),
+        gl_lowered: std::sync::OnceLock::new(),
     })
 }
 
@@ -271,9 +277,16 @@ impl Compiled {
         emit::wgsl(&self.lowered)
     }
 
-    /// A SPIR-V binary holding both entry points.
+    /// A SPIR-V binary holding both entry points, with the options it was
+    /// compiled with.
     pub fn spirv(&self) -> Result<Vec<u32>, EmitError> {
         emit::spirv(&self.lowered, self.options.spirv)
+    }
+
+    /// A SPIR-V binary with other output options (the validation harness
+    /// asks for `point_size`).
+    pub fn spirv_with(&self, options: SpirvOptions) -> Result<Vec<u32>, EmitError> {
+        emit::spirv(&self.lowered, options)
     }
 
     /// The SPIR-V binary's disassembly.
@@ -281,9 +294,38 @@ impl Compiled {
         emit::spirv_disassemble(&self.spirv()?)
     }
 
-    /// GLSL for one stage.
+    /// GLSL for one stage, with the options it was compiled with.
     pub fn glsl(&self, version: GlslVersion, stage: Stage) -> Result<String, EmitError> {
-        emit::glsl(&self.lowered, version, stage)
+        self.glsl_with(version, stage, self.options.glsl)
+    }
+
+    /// GLSL for one stage with other output options (the validation
+    /// harness asks for wgpu's convention on wgpu's GL backend).
+    pub fn glsl_with(
+        &self,
+        version: GlslVersion,
+        stage: Stage,
+        options: GlslOptions,
+    ) -> Result<String, EmitError> {
+        emit::glsl(self.lowered_for(options.depth())?, version, stage, options)
+    }
+
+    /// The module lowered to `depth`: the one [`Compiled::lowered`] holds,
+    /// or GL's, lowered on first use.
+    pub fn lowered_for(&self, depth: lower::ClipDepth) -> Result<&lower::Lowered, EmitError> {
+        if depth == self.lowered.depth {
+            return Ok(&self.lowered);
+        }
+        self.gl_lowered
+            .get_or_init(|| {
+                let options = lower::LowerOptions {
+                    depth,
+                    ..self.lowering.clone()
+                };
+                lower::lower_with(&self.program, &options).map_err(|e| e.to_string())
+            })
+            .as_ref()
+            .map_err(|e| EmitError::Lower(e.clone()))
     }
 
     /// The colour at a sample, with the spec's `model_view` and the IR

@@ -174,6 +174,7 @@ pub fn compile(shape: &Shape, options: &UberOptions) -> Result<Uber, UberError> 
             Switches::Uniforms => Vec::new(),
             Switches::Overrides => params.switches(),
         },
+        ..crate::lower::LowerOptions::default()
     };
     let lowered = crate::lower::lower_with(&program, &lowering).map_err(crate::Error::from)?;
     let compiled = Compiled {
@@ -183,6 +184,7 @@ pub fn compile(shape: &Shape, options: &UberOptions) -> Result<Uber, UberError> 
         lowered,
         lowering,
         textures: std::sync::OnceLock::new(),
+        gl_lowered: std::sync::OnceLock::new(),
     };
     Ok(Uber {
         shape: shape.clone(),

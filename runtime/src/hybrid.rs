@@ -72,7 +72,9 @@ fn key_target(target: Target) -> KeyTarget {
     match target {
         Target::Wgsl => KeyTarget::Wgsl,
         Target::SpirV => KeyTarget::Spirv,
-        Target::Glsl => KeyTarget::Glsl(crate::validate::GLSL_VERSION),
+        Target::Glsl | Target::Gl330 | Target::Gles300 | Target::WebGl2 => {
+            KeyTarget::Glsl(target.glsl_version().expect("a GLSL target has a version"))
+        }
     }
 }
 
@@ -82,6 +84,13 @@ fn pipeline(
     compiled: &Compiled,
     options: &HybridOptions,
 ) -> Result<Pipeline, RuntimeError> {
+    if options.target.backend() != Some(gpu.backend()) {
+        return Err(RuntimeError::Mismatch(format!(
+            "{} does not run on wgpu's {:?} backend",
+            options.target.name(),
+            gpu.backend()
+        )));
+    }
     let shaders = options
         .target
         .shaders(compiled)

@@ -816,7 +816,9 @@ fn a_texture_bound_at_run_time_is_sampled_as_declared() {
     let uniforms = vec![compiled.default_uniforms()];
     let mut plans: Vec<(lightc::interp::bounds::Limits, Plan)> = Vec::new();
     for target in Target::ALL {
-        let g = devices.get(target.backend()).expect("opened");
+        let g = devices
+            .get(target.backend().expect("a wgpu target"))
+            .expect("opened");
         let limits = g.texture_limits();
         if !plans.iter().any(|(l, _)| *l == limits) {
             let options = PlanOptions {
@@ -879,7 +881,9 @@ fn one_texel_changed_in_one_mip_level_fails_the_check() {
     let samples = gpu::samples(&scene, 64);
     let uniforms: Vec<Uniforms<f64>> = vec![compiled.default_uniforms()];
     for target in Target::ALL {
-        let g = devices.get(target.backend()).expect("opened");
+        let g = devices
+            .get(target.backend().expect("a wgpu target"))
+            .expect("opened");
         let options = PlanOptions {
             points: true,
             triangles: 12,
@@ -924,7 +928,9 @@ fn a_wrong_texel_fails_the_check() {
         },
     );
     for target in Target::ALL {
-        let gpu_ = devices.get(target.backend()).expect("opened above");
+        let gpu_ = devices
+            .get(target.backend().expect("a wgpu target"))
+            .expect("opened above");
         assert!(plan.run(&compiled, gpu_, target).expect("runs").passed());
         let report = plan
             .run_with_textures(&compiled, gpu_, target, &changed)

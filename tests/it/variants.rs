@@ -199,7 +199,10 @@ fn the_flip_is_in_the_spirv_key_and_code_only() {
     let flipped = lightc::compile(
         &scene,
         &Options {
-            spirv: SpirvOptions { flip_y: true },
+            spirv: SpirvOptions {
+                flip_y: true,
+                ..SpirvOptions::default()
+            },
             ..Options::default()
         },
     )

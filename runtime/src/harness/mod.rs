@@ -38,12 +38,13 @@ mod pipeline;
 mod texture;
 
 pub use device::MESA_FLOAT_EXTENSION;
+pub(crate) use device::enable_mesa_float_color_buffers;
 
 pub use lightc::abi::{
     FRAGMENT_ENTRY, NORMAL_LOCATION, POSITION_LOCATION, TANGENT_LOCATION, TEXCOORD_LOCATION,
     TEXTURES_GROUP, TRANSFORMS_BINDING, TRANSFORMS_GROUP, TRANSFORMS_SIZE, VERTEX_ENTRY,
 };
-pub use texture::{descriptor as sampler_descriptor, texture_format};
+pub use texture::{GlSampling, descriptor as sampler_descriptor, texture_format};
 
 /// The one entry point of each GLSL stage.
 pub const GLSL_ENTRY: &str = "main";

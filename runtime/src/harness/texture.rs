@@ -151,38 +151,86 @@ impl Gpu {
                 return;
             };
             let gl = device.context().lock();
-            let wrap = |a: Address| match a {
-                Address::Repeat => glow::REPEAT,
-                Address::ClampToEdge => glow::CLAMP_TO_EDGE,
-                Address::MirroredRepeat => glow::MIRRORED_REPEAT,
-            } as i32;
-            let min = match (sampler.filter, sampler.mipmaps) {
-                (Filter::Nearest, None) => glow::NEAREST,
-                (Filter::Linear, None) => glow::LINEAR,
-                (Filter::Nearest, Some(Filter::Nearest)) => glow::NEAREST_MIPMAP_NEAREST,
-                (Filter::Linear, Some(Filter::Nearest)) => glow::LINEAR_MIPMAP_NEAREST,
-                (Filter::Nearest, Some(Filter::Linear)) => glow::NEAREST_MIPMAP_LINEAR,
-                (Filter::Linear, Some(Filter::Linear)) => glow::LINEAR_MIPMAP_LINEAR,
-            } as i32;
-            let mag = match sampler.filter {
-                Filter::Nearest => glow::NEAREST,
-                Filter::Linear => glow::LINEAR,
-            } as i32;
+            let sampling = GlSampling::of(sampler, target == glow::TEXTURE_CUBE_MAP);
             gl.enable(glow::TEXTURE_CUBE_MAP_SEAMLESS);
             gl.bind_texture(target, Some(raw));
-            gl.tex_parameter_i32(target, glow::TEXTURE_MIN_FILTER, min);
-            gl.tex_parameter_i32(target, glow::TEXTURE_MAG_FILTER, mag);
-            gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_S, wrap(sampler.address[0]));
-            gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_T, wrap(sampler.address[1]));
+            for (parameter, value) in sampling.parameters() {
+                gl.tex_parameter_i32(target, parameter, value);
+            }
             gl.tex_parameter_f32(target, glow::TEXTURE_MIN_LOD, 0.0);
-            let max_lod = if sampler.mipmaps.is_some() {
+            gl.tex_parameter_f32(target, glow::TEXTURE_MAX_LOD, sampling.max_lod);
+            gl.bind_texture(target, None);
+        }
+    }
+}
+
+/// A declaration's sampler as GL texture parameters (`docs/abi.md`, the
+/// sampler table): what a GL application sets with `glTexParameteri` or
+/// on a sampler object, and what lightc's own GL and WebGL2 runners set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GlSampling {
+    /// `GL_TEXTURE_MIN_FILTER`.
+    pub min: u32,
+    /// `GL_TEXTURE_MAG_FILTER`.
+    pub mag: u32,
+    /// `GL_TEXTURE_WRAP_S`, `_T` and `_R`.
+    pub wrap: [u32; 3],
+    /// `GL_TEXTURE_MAX_LOD`: 0 without mipmaps (the base level only, as
+    /// wgpu's `lod_max_clamp: 0`), else past any level.
+    pub max_lod: f32,
+}
+
+impl GlSampling {
+    /// The parameters of `sampler`; a cube map clamps to each face's edge
+    /// (its sampling is seamless, so no address mode is ever applied).
+    pub fn of(sampler: &Sampler, cube: bool) -> GlSampling {
+        let wrap = |a: Address| match a {
+            Address::Repeat => glow::REPEAT,
+            Address::ClampToEdge => glow::CLAMP_TO_EDGE,
+            Address::MirroredRepeat => glow::MIRRORED_REPEAT,
+        };
+        let min = match (sampler.filter, sampler.mipmaps) {
+            (Filter::Nearest, None) => glow::NEAREST,
+            (Filter::Linear, None) => glow::LINEAR,
+            (Filter::Nearest, Some(Filter::Nearest)) => glow::NEAREST_MIPMAP_NEAREST,
+            (Filter::Linear, Some(Filter::Nearest)) => glow::LINEAR_MIPMAP_NEAREST,
+            (Filter::Nearest, Some(Filter::Linear)) => glow::NEAREST_MIPMAP_LINEAR,
+            (Filter::Linear, Some(Filter::Linear)) => glow::LINEAR_MIPMAP_LINEAR,
+        };
+        let mag = match sampler.filter {
+            Filter::Nearest => glow::NEAREST,
+            Filter::Linear => glow::LINEAR,
+        };
+        let wrap = if cube {
+            [glow::CLAMP_TO_EDGE; 3]
+        } else {
+            [
+                wrap(sampler.address[0]),
+                wrap(sampler.address[1]),
+                glow::CLAMP_TO_EDGE,
+            ]
+        };
+        GlSampling {
+            min,
+            mag,
+            wrap,
+            max_lod: if sampler.mipmaps.is_some() {
                 1000.0
             } else {
                 0.0
-            };
-            gl.tex_parameter_f32(target, glow::TEXTURE_MAX_LOD, max_lod);
-            gl.bind_texture(target, None);
+            },
         }
+    }
+
+    /// The integer parameters, as `(pname, value)` for `glTexParameteri`.
+    pub fn parameters(&self) -> [(u32, i32); 5] {
+        [
+            (glow::TEXTURE_MIN_FILTER, self.min as i32),
+            (glow::TEXTURE_MAG_FILTER, self.mag as i32),
+            (glow::TEXTURE_WRAP_S, self.wrap[0] as i32),
+            (glow::TEXTURE_WRAP_T, self.wrap[1] as i32),
+            (glow::TEXTURE_WRAP_R, self.wrap[2] as i32),
+        ]
     }
 }
 
