@@ -13,8 +13,10 @@
 //! across the screen; the grid lies within every scene's declared ranges.
 //! Before timing, every shader's image must agree with the hand-written
 //! one within [`TOLERANCE`], and the largest difference is printed beside
-//! its ratio. The hand-written shader is timed twice, as two frames: the
-//! second copy's ratio to the first is the run's noise floor.
+//! its ratio. The hand-written shader is timed twice, as two shaders: the
+//! second one's ratio to the first is the run's noise floor. Each shader
+//! draws into three frames of its own in turn, so that where a frame's
+//! memory lands is spread over every shader.
 //!
 //! A round is one submission of `--draws` full-screen draws (no depth test:
 //! every draw shades every pixel) followed by `device.poll(wait)`; rounds
@@ -44,6 +46,10 @@ use lightc_runtime::{CLEAR, Frame};
 /// step (the shaders round differently: guarded normalisations, powers by
 /// squaring in `Fast`).
 const TOLERANCE: f32 = 1e-4;
+
+/// How many frames (targets and buffers of their own) each shader draws
+/// into, one per round in turn (`throughput::alternate_copies`).
+const COPIES: usize = 3;
 
 struct Args {
     size: u32,
@@ -179,19 +185,22 @@ fn main() {
             "hand-written".to_string(),
             "hand-written (again)".to_string(),
         ];
-        let mut frames = vec![
-            frame(baseline.wgsl.to_string()),
-            frame(baseline.wgsl.to_string()),
-        ];
+        let mut sources = vec![baseline.wgsl.to_string(), baseline.wgsl.to_string()];
         for (variant, c) in &compiled {
             names.push(format!("lightc {}", variant.label()));
-            frames.push(frame(c.wgsl().expect("WGSL")));
+            sources.push(c.wgsl().expect("WGSL"));
         }
+        // Each shader draws into COPIES frames of its own in turn.
+        let copies: Vec<Vec<Frame>> = sources
+            .iter()
+            .map(|source| (0..COPIES).map(|_| frame(source.clone())).collect())
+            .collect();
+        let frames: Vec<&Frame> = copies.iter().map(|c| &c[0]).collect();
 
         // The shaders must draw the same picture, or timing them compares nothing.
         let images: Vec<Vec<[f32; 4]>> = frames
             .iter()
-            .map(|f| {
+            .map(|&f| {
                 gpu.draw(f, 1).expect("draws");
                 gpu.read(f).expect("reads back")
             })
@@ -210,8 +219,8 @@ fn main() {
             );
         }
 
-        let refs: Vec<&Frame> = frames.iter().collect();
-        let rounds = throughput::alternate_rounds(&gpu, &refs, args.draws, args.rounds, || {})
+        let refs: Vec<Vec<&Frame>> = copies.iter().map(|c| c.iter().collect()).collect();
+        let rounds = throughput::alternate_copies(&gpu, &refs, args.draws, args.rounds, || {})
             .expect("draws");
         let fragments = frames[0].pixels() * u64::from(args.draws);
         println!(

@@ -163,18 +163,35 @@ pub fn alternate_rounds(
     frames: &[&Frame],
     draws: u32,
     rounds: usize,
+    step: impl FnMut(),
+) -> Result<Vec<Vec<Round>>, RuntimeError> {
+    let copies: Vec<Vec<&Frame>> = frames.iter().map(|&f| vec![f]).collect();
+    alternate_copies(gpu, &copies, draws, rounds, step)
+}
+
+/// [`alternate_rounds`] for shaders that each have several frames (copies
+/// with targets and buffers of their own): round `r` draws copy
+/// `r mod copies` of each. Where a frame's memory lands can make it a few
+/// per cent faster or slower than another of the same shader on a CPU
+/// rasteriser; rotating the copies spreads that over every shader.
+pub fn alternate_copies(
+    gpu: &Gpu,
+    shaders: &[Vec<&Frame>],
+    draws: u32,
+    rounds: usize,
     mut step: impl FnMut(),
 ) -> Result<Vec<Vec<Round>>, RuntimeError> {
-    for f in frames {
+    for f in shaders.iter().flatten() {
         gpu.draw(f, draws)?;
     }
-    let n = frames.len();
+    let n = shaders.len();
     let mut times = vec![Vec::with_capacity(rounds); n];
     for round in 0..rounds {
         for i in 0..n {
             let k = if round % 2 == 0 { i } else { n - 1 - i };
+            let frame = shaders[k][round % shaders[k].len()];
             let before = process_cpu_time();
-            let wall = gpu.draw(frames[k], draws)?;
+            let wall = gpu.draw(frame, draws)?;
             let cpu = match (before, process_cpu_time()) {
                 (Some(a), Some(b)) => Some(b.saturating_sub(a)),
                 _ => None,
