@@ -5,6 +5,8 @@
 //! (`lightc_runtime::trade`). It prints `lightc trade`'s table per spec, then
 //! one line per spec for the issue's question: is `Fast` per fragment at
 //! least 1.3 times as fast as `Exact` with a max error of at most 1/255?
+//! (By the ratio of the median rounds' CPU time where the system reports
+//! it, else of their wall-clock time.)
 //!
 //! The answer is reported, never asserted: on lavapipe the "GPU" is the
 //! CPU, shared with whatever else runs, and the timings move with it.
@@ -106,10 +108,16 @@ fn main() {
         for &tier in &trade::TIERS[1..] {
             let r = row(tier);
             let (speedup, fastest) = (r.speedup.unwrap_or(0.0), r.fastest_speedup.unwrap_or(0.0));
+            let cpu = r
+                .cpu_speedup
+                .map_or_else(|| "-".to_string(), |c| format!("{c:.2}x"));
             let finest = r.errors.last().map_or(f64::NAN, |e| e.max);
-            let met = speedup >= GOAL && r.max_error() <= ONE_STEP;
+            // The CPU time's ratio where there is one: steadier than the
+            // wall clock's on a shared machine (`throughput::alternate_rounds`).
+            let decisive = r.cpu_speedup.unwrap_or(speedup);
+            let met = decisive >= GOAL && r.max_error() <= ONE_STEP;
             summary.push(format!(
-                "{spec}: {} / Exact per fragment: {speedup:.2}x (fastest rounds {fastest:.2}x), max error {:.2e} \
+                "{spec}: {} / Exact per fragment: {speedup:.2}x (fastest rounds {fastest:.2}x, CPU time {cpu}), max error {:.2e} \
                  over {:?} segments ({finest:.2e} at the finest); goal >= {GOAL}x at <= 1/255: {}",
                 trade::tier_name(tier),
                 r.max_error(),

@@ -167,6 +167,10 @@ pub struct Row {
     pub speedup: Option<f64>,
     /// The same ratio of the fastest rounds (the least disturbed on a busy machine).
     pub fastest_speedup: Option<f64>,
+    /// The same ratio of the median rounds' CPU time (every thread of the
+    /// process: on lavapipe, the shader work itself, which other processes'
+    /// load delays but does not add to), where the system reports it.
+    pub cpu_speedup: Option<f64>,
 }
 
 impl Row {
@@ -409,6 +413,7 @@ pub fn measure(
             round: None,
             speedup: None,
             fastest_speedup: None,
+            cpu_speedup: None,
         });
     }
 
@@ -435,20 +440,34 @@ pub fn measure(
             })
             .collect::<Result<Vec<_>, _>>()?;
         let refs: Vec<&crate::Frame> = frames.iter().collect();
-        let times = throughput::alternate(gpu, &refs, t.draws, t.rounds, || {
+        let rounds = throughput::alternate_rounds(gpu, &refs, t.draws, t.rounds, || {
             progress.step("throughput rounds");
         })?;
+        let times: Vec<Vec<Duration>> = rounds
+            .iter()
+            .map(|r| r.iter().map(|r| r.wall).collect())
+            .collect();
+        let cpu: Option<Vec<Duration>> = rounds
+            .iter()
+            .map(|r| {
+                let cpu: Option<Vec<Duration>> = r.iter().map(|r| r.cpu).collect();
+                cpu.map(|c| throughput::median(&c))
+            })
+            .collect();
         let baseline = rows
             .iter()
             .position(|r| r.tier == TIERS[0] && r.shading == Shading::PerFragment)
             .expect("TIERS × SHADINGS holds the baseline");
         let base_median = throughput::median(&times[baseline]).as_secs_f64();
         let base_fastest = throughput::fastest(&times[baseline]).as_secs_f64();
-        for (row, times) in rows.iter_mut().zip(&times) {
+        for (k, (row, times)) in rows.iter_mut().zip(&times).enumerate() {
             let median = throughput::median(times);
             row.round = Some(median);
             row.speedup = Some(base_median / median.as_secs_f64());
             row.fastest_speedup = Some(base_fastest / throughput::fastest(times).as_secs_f64());
+            row.cpu_speedup = cpu
+                .as_ref()
+                .map(|c| c[baseline].as_secs_f64() / c[k].as_secs_f64());
         }
     }
     progress.finish();
@@ -483,7 +502,7 @@ impl Trade {
             let _ = write!(out, " max / mean, {s} seg |");
         }
         out.push_str(
-            " SPIR-V instr | speed-up vs Exact PerFragment (median, fastest) | compile |\n",
+            " SPIR-V instr | speed-up vs Exact PerFragment (median, fastest; CPU median) | compile |\n",
         );
         out.push_str("|---|---|");
         for _ in &self.options.segments {
@@ -501,8 +520,9 @@ impl Trade {
                     error_text(e.mean, 2)
                 );
             }
-            let speed = match (row.speedup, row.fastest_speedup) {
-                (Some(m), Some(f)) => format!("{m:.2}x, {f:.2}x"),
+            let speed = match (row.speedup, row.fastest_speedup, row.cpu_speedup) {
+                (Some(m), Some(f), Some(c)) => format!("{m:.2}x, {f:.2}x; {c:.2}x"),
+                (Some(m), Some(f), None) => format!("{m:.2}x, {f:.2}x; -"),
                 _ => "-".into(),
             };
             let compile = row.compile.map_or_else(
@@ -527,7 +547,8 @@ impl Trade {
             let _ = writeln!(
                 out,
                 "throughput: {s}x{s} full-screen grid, {d} draws per round, {r} rounds per row, alternating; \
-                 speed-up = median round of Exact PerFragment / median round of the row",
+                 speed-up = median round of Exact PerFragment / median round of the row, by the wall clock, \
+                 then of the fastest rounds, then by the CPU time of every thread of the process",
                 s = t.size,
                 d = t.draws,
                 r = t.rounds
@@ -541,14 +562,14 @@ impl Trade {
     pub fn csv(&self) -> String {
         let mut out = String::from(
             "tier,shading,segments,pixels,max_abs_error,mean_abs_error,finite,spirv_instructions,\
-             speedup_vs_exact_per_fragment,fastest_speedup,median_round_ms,compile_ms\n",
+             speedup_vs_exact_per_fragment,fastest_speedup,cpu_speedup,median_round_ms,compile_ms\n",
         );
         let opt = |x: Option<f64>| x.map_or_else(String::new, |x| format!("{x:.4}"));
         for row in &self.rows {
             for e in &row.errors {
                 let _ = writeln!(
                     out,
-                    "{},{:?},{},{},{:e},{:e},{},{},{},{},{},{}",
+                    "{},{:?},{},{},{:e},{:e},{},{},{},{},{},{},{}",
                     tier_name(row.tier),
                     row.shading,
                     e.segments,
@@ -559,6 +580,7 @@ impl Trade {
                     row.spirv_code,
                     opt(row.speedup),
                     opt(row.fastest_speedup),
+                    opt(row.cpu_speedup),
                     opt(row.round.map(|d| d.as_secs_f64() * 1e3)),
                     opt(row.compile.map(|d| d.as_secs_f64() * 1e3)),
                 );
