@@ -14,7 +14,10 @@
 //! Before timing, every shader's image must agree with the hand-written
 //! one within [`TOLERANCE`], and the largest difference is printed beside
 //! its ratio. The hand-written shader is timed twice, as two shaders: the
-//! second one's ratio to the first is the run's noise floor. Each shader
+//! second one's ratio to the first is the run's noise floor. Last comes the
+//! pipeline floor (`hand/floor.wgsl`: the same vertex stage and varyings,
+//! no lighting; its colours are not compared): what a shader costs above it
+//! is its lighting, and no shader of the scene can be faster. Each shader
 //! draws into three frames of its own in turn, so that where a frame's
 //! memory lands is spread over every shader.
 //!
@@ -25,8 +28,12 @@
 //! the process's threads spent in it (`throughput::alternate_rounds`; on
 //! lavapipe that is the shader work itself, which other processes' load
 //! delays but does not add to). Each shader's median round, and its
-//! fastest, is compared with the hand-written one's. The figures are
-//! reported, never asserted.
+//! fastest, is compared with the hand-written one's. The summary says for
+//! each of lightc's shaders whether it meets the issue's goal by the median
+//! rounds' CPU time, the steadier measure on a shared machine (`Fast` and
+//! `Exact` with ranges at most 1.00 × the hand-written, `Exact` without
+//! ranges at most 1.05 ×; `Fast` without ranges is held to 1.00 too). The
+//! figures are reported, never asserted.
 //!
 //! ```sh
 //! cargo bench -p lightc-runtime --bench gpu_throughput [-- --size 1024 --draws 8 --rounds 15 --only NAME]
@@ -36,7 +43,7 @@ mod hand;
 
 use std::time::Duration;
 
-use hand::{BASELINES, Variant};
+use hand::{BASELINES, FLOOR_WGSL, Variant};
 use lightc_runtime::throughput::{self, GRID};
 use lightc_runtime::{Backend, Gpu, Shaders};
 use lightc_runtime::{CLEAR, Frame};
@@ -190,6 +197,10 @@ fn main() {
             names.push(format!("lightc {}", variant.label()));
             sources.push(c.wgsl().expect("WGSL"));
         }
+        // The pipeline floor, last; its colours are not the scene's.
+        names.push("pipeline floor (no lighting)".to_string());
+        sources.push(FLOOR_WGSL.to_string());
+        let floor = names.len() - 1;
         // Each shader draws into COPIES frames of its own in turn.
         let copies: Vec<Vec<Frame>> = sources
             .iter()
@@ -211,7 +222,7 @@ fn main() {
             .iter()
             .map(|image| difference(image, &images[0]).0)
             .collect();
-        for (name, &d) in names.iter().zip(&diffs) {
+        for (name, &d) in names.iter().zip(&diffs).take(floor) {
             assert!(
                 d <= TOLERANCE,
                 "{}: {name} draws different colours from the hand-written shader ({d:e} > {TOLERANCE:e})",
@@ -256,23 +267,41 @@ fn main() {
                 _ => None,
             };
             let or_dash = |x: Option<String>| x.unwrap_or_else(|| "—".into());
+            let diff = if k == floor {
+                "—".to_string()
+            } else {
+                format!("{:.1e}", diffs[k])
+            };
             println!(
-                "| {name} | {:.2} ms | {:.2} ms | {} | {} | {ratio:.3} | {fastest_ratio:.3} | {} | {} | {:.1e} |",
+                "| {name} | {:.2} ms | {:.2} ms | {} | {} | {ratio:.3} | {fastest_ratio:.3} | {} | {} | {diff} |",
                 ms(median),
                 ms(fastest),
                 or_dash(cpu.map(|c| format!("{:.2} ms", ms(c)))),
                 or_dash(cpu.map(|c| format!("{:.1} M", fragments as f64 / c.as_secs_f64() / 1e6))),
                 or_dash(cpu_ratio.map(|r| format!("{r:.3}"))),
                 or_dash(cpu_fastest_ratio.map(|r| format!("{r:.3}"))),
-                diffs[k],
             );
             if k > 0 {
+                // The issue's goal for lightc's shaders, by the CPU median.
+                let goal = (2..floor).contains(&k).then(|| {
+                    let variant = compiled[k - 2].0;
+                    let limit = if variant.ranges || variant.tier == lightc::Accuracy::Fast {
+                        1.00
+                    } else {
+                        1.05
+                    };
+                    let met = cpu_ratio.unwrap_or(ratio) <= limit;
+                    format!(
+                        "; goal <= {limit:.2}: {}",
+                        if met { "met" } else { "NOT met" }
+                    )
+                });
                 summary.push(format!(
-                    "{}: {name} / hand = {ratio:.3} wall median, {fastest_ratio:.3} wall fastest, {} CPU median, {} CPU fastest; max colour difference {:.1e}",
+                    "{}: {name} / hand = {ratio:.3} wall median, {fastest_ratio:.3} wall fastest, {} CPU median, {} CPU fastest; max colour difference {diff}{}",
                     baseline.name,
                     or_dash(cpu_ratio.map(|r| format!("{r:.3}"))),
                     or_dash(cpu_fastest_ratio.map(|r| format!("{r:.3}"))),
-                    diffs[k]
+                    goal.unwrap_or_default(),
                 ));
             }
         }

@@ -46,6 +46,10 @@ pub const BASELINES: [Baseline; 4] = [
     },
 ];
 
+/// The pipeline floor (`floor.wgsl`): the baselines' vertex stage and
+/// varyings, and a fragment stage that lights nothing.
+pub const FLOOR_WGSL: &str = include_str!("floor.wgsl");
+
 /// One of lightc's shaders of a baseline's scene.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Variant {
