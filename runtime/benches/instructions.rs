@@ -8,7 +8,9 @@
 //! `spirv-opt -O` has had its go at both: what is left is what neither
 //! lightc's IR nor a hand could leave out and the optimiser could not
 //! remove. The issue's test: generated ≤ hand for every baseline, in
-//! `Fast` and in `Exact` with ranges. It is reported, never asserted.
+//! `Fast` and in `Exact` with ranges. It is reported, never asserted. The
+//! last row is the pipeline floor (`hand/floor.wgsl`, no lighting): what
+//! every baseline's vertex stage and varyings cost without any lighting.
 //!
 //! ```sh
 //! cargo bench -p lightc-runtime --bench instructions
@@ -19,7 +21,7 @@ mod hand;
 use std::path::PathBuf;
 use std::process::Command;
 
-use hand::{BASELINES, Variant};
+use hand::{BASELINES, FLOOR_WGSL, Variant};
 
 /// The SPIR-V optimiser run on both sides.
 const SPIRV_OPT: &str = "spirv-opt";
@@ -143,5 +145,12 @@ fn main() {
             }
         }
     }
+    let floor = stage_counts(&optimized("floor", &hand::spirv_of_wgsl(FLOOR_WGSL)));
+    println!(
+        "| (all) | pipeline floor (no lighting) | {} | {} | {} | |",
+        floor.0,
+        floor.1,
+        floor.0 + floor.1
+    );
     println!("\n{}", verdicts.join("\n"));
 }

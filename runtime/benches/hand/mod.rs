@@ -110,13 +110,19 @@ impl Baseline {
     /// The hand-written shader as SPIR-V, written by naga with the options
     /// lightc's own SPIR-V has (`lightc::emit::spirv_of`).
     pub fn hand_spirv(&self) -> Vec<u32> {
-        let module = naga::front::wgsl::parse_str(self.wgsl).expect("the hand shader parses");
-        let info = naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::empty(),
-        )
-        .validate(&module)
-        .expect("the hand shader validates");
-        lightc::emit::spirv_of(&module, &info, Default::default()).expect("naga writes SPIR-V")
+        spirv_of_wgsl(self.wgsl)
     }
+}
+
+/// A hand-written WGSL shader as SPIR-V, written by naga with the options
+/// lightc's own SPIR-V has (`lightc::emit::spirv_of`).
+pub fn spirv_of_wgsl(wgsl: &str) -> Vec<u32> {
+    let module = naga::front::wgsl::parse_str(wgsl).expect("the hand shader parses");
+    let info = naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
+    .expect("the hand shader validates");
+    lightc::emit::spirv_of(&module, &info, Default::default()).expect("naga writes SPIR-V")
 }
