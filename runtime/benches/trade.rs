@@ -12,7 +12,7 @@
 //! CPU, shared with whatever else runs, and the timings move with it.
 //!
 //! ```sh
-//! cargo bench -p lightc --bench trade [-- --size 1024 --draws 8 --rounds 15 --segments 16,128]
+//! cargo bench -p lightc-runtime --bench trade [-- --size 1024 --draws 8 --rounds 15 --segments 16,128]
 //! ```
 
 use lightc::{Accuracy, Shading};
@@ -33,7 +33,7 @@ const SPECS: [&str; 3] = [
 /// The speed-up the issue asks of `Fast`, at an error of at most [`ONE_STEP`].
 const GOAL: f64 = 1.3;
 
-const USAGE: &str = "usage: cargo bench -p lightc --bench trade [-- --size N --draws N --rounds N --segments A,B,...]";
+const USAGE: &str = "usage: cargo bench -p lightc-runtime --bench trade [-- --size N --draws N --rounds N --segments A,B,...]";
 
 fn usage(message: &str) -> ! {
     eprintln!("{message}\n{USAGE}");
