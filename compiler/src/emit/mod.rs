@@ -216,7 +216,6 @@ pub fn wgsl(lowered: &Lowered) -> Result<String, EmitError> {
 
 /// A SPIR-V 1.0 module holding both entry points.
 pub fn spirv(lowered: &Lowered, options: SpirvOptions) -> Result<Vec<u32>, EmitError> {
-    use naga::back::spv::WriterFlags;
     if lowered.depth != ClipDepth::ZeroToOne {
         return Err(EmitError::ClipDepth {
             target: "SPIR-V",
@@ -224,6 +223,18 @@ pub fn spirv(lowered: &Lowered, options: SpirvOptions) -> Result<Vec<u32>, EmitE
             found: lowered.depth,
         });
     }
+    spirv_of(&lowered.module, &lowered.info, options)
+}
+
+/// Any validated naga module as SPIR-V, with exactly the options [`spirv`]
+/// uses: so that a baseline written by hand (in WGSL, through naga's
+/// front end) is compared with lightc's output on equal terms.
+pub fn spirv_of(
+    module: &naga::Module,
+    info: &naga::valid::ModuleInfo,
+    options: SpirvOptions,
+) -> Result<Vec<u32>, EmitError> {
+    use naga::back::spv::WriterFlags;
     let mut flags = WriterFlags::LABEL_VARYINGS;
     // `PointSize = 1` only when asked: `lightc validate` draws point lists
     // (wgpu forces it into every module it writes itself), but SPIRV-Cross
@@ -244,8 +255,8 @@ pub fn spirv(lowered: &Lowered, options: SpirvOptions) -> Result<Vec<u32>, EmitE
         ..naga::back::spv::Options::default()
     };
     Ok(naga::back::spv::write_vec(
-        &lowered.module,
-        &lowered.info,
+        module,
+        info,
         &spv_options,
         None,
     )?)

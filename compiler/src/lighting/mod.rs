@@ -12,6 +12,11 @@
 //!   that `k2 d²` cannot become `0 · ∞`, and bounded below by 2⁻¹⁰⁰
 //!   (`MIN_ATTENUATION_DENOMINATOR` says why not 2⁻¹²⁶).
 //!
+//! A scene with declared input ranges (`spec::Ranges`) builds with
+//! `opt::Facts` (`interp::bounds::ranges`): each guard whose reason the
+//! bounds prove cannot occur over the ranges is left out, and a vector
+//! whose `v·v` is proven moderate is a bare `normalize` in every tier.
+//!
 //! Every spec value reaches the IR through `Lighting::param` as a
 //! `Term`: a node, and the value when it is known at compile time. A
 //! *known* value lets the code specialise: a zero colour product drops its
@@ -103,6 +108,12 @@ impl<'a> Lighting<'a> {
     /// A build of `scene`; `general` is [`Specialize::None`].
     fn new(scene: &'a Scene, general: bool) -> Lighting<'a> {
         let mut b = Builder::new(!general);
+        if !general && scene.ranges.any() {
+            // The declared ranges prove guards away as the program is built.
+            b = b.with_facts(Box::new(crate::interp::bounds::ranges::Analysis::new(
+                &scene.ranges,
+            )));
+        }
         let maps = declare_textures(&mut b, scene);
         Lighting {
             b,
@@ -273,6 +284,18 @@ impl Lighting<'_> {
         let clip = b.mul(projection, eye4);
         let eye = b.swizzle(eye4, &[0, 1, 2]);
         let mut n = b.mul(normal_matrix, normal);
+        // GL_RESCALE_NORMAL: f = 1 / |(m₃₁, m₃₂, m₃₃)|, the third row of
+        // the inverse of the model-view's 3×3, which is the normal matrix's
+        // third column.
+        let rescale = |b: &mut Builder| {
+            let third = b.push(Expr::Column(normal_matrix, 2));
+            let squared = b.dot(third, third);
+            b.unary(Unary::InverseSqrt, squared)
+        };
+        if self.scene.rescale_normal && !self.scene.normalize {
+            let f = rescale(b);
+            n = b.mul(n, f);
+        }
         // The Approximate tier normalises per-fragment normals once, per
         // vertex, and interpolates them without renormalising.
         let approximate_per_fragment =
@@ -283,7 +306,8 @@ impl Lighting<'_> {
         if self.scene.normalize || approximate_per_fragment || half_per_vertex {
             n = normalize(b, n, self.fast);
         } else if self.uber.is_some() {
-            n = self.uber_normalize(n);
+            let f = rescale(b);
+            n = self.uber_normalize(n, f);
         }
 
         let two_side = self.scene.two_side || self.general;

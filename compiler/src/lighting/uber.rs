@@ -19,7 +19,7 @@
 //! whether its spot factor applies; a point light's `w = 0` divides by 1,
 //! as the general shader's does, so every value stays finite.
 
-use super::guarded::{normalize, normalize_with_length};
+use super::guarded::{normalize, normalize_parts};
 use super::{Flag, Lighting};
 use crate::ir::{Binary, Expr, Handle, ParamDecl, Program, Unary, Uniform};
 use crate::spec::Scene;
@@ -57,7 +57,7 @@ pub struct UberParams {
     /// `separate_specular`: 1 for `GL_SEPARATE_SPECULAR_COLOR`, else 0.
     pub separate_specular: u16,
     /// `normalize_normals` (not `normalize`, a WGSL built-in): 1 for
-    /// `GL_NORMALIZE`, else 0.
+    /// `GL_NORMALIZE`, 2 for `GL_RESCALE_NORMAL`, else 0.
     pub normalize: u16,
     /// `fog_mode`: 0 no fog, 1 linear, 2 exp, 3 exp2.
     pub fog_mode: u16,
@@ -135,11 +135,19 @@ impl Lighting<'_> {
         Some(self.uber_switch_on(index))
     }
 
-    /// `GL_NORMALIZE` by its switch.
-    pub(super) fn uber_normalize(&mut self, n: Handle) -> Handle {
-        let on = self.uber_switch_on(self.uber().normalize);
-        let unit = normalize(&mut self.b, n, self.fast);
-        self.b.select(on, unit, n)
+    /// `GL_NORMALIZE` or `GL_RESCALE_NORMAL` by its switch: 1 normalises,
+    /// 2 rescales by `rescale` (the factor of `Lighting::program`), 0
+    /// leaves the normal as the normal matrix gives it.
+    pub(super) fn uber_normalize(&mut self, n: Handle, rescale: Handle) -> Handle {
+        let mode = self.uber_uniform(self.uber().normalize, 1);
+        let b = &mut self.b;
+        let unit = normalize(b, n, self.fast);
+        let rescaled = b.mul(n, rescale);
+        let [one, two] = [1.0, 2.0].map(|x| b.scalar(x));
+        let is_normalize = b.binary(Binary::Equal, mode, one);
+        let is_rescale = b.binary(Binary::Equal, mode, two);
+        let other = b.select(is_rescale, rescaled, n);
+        b.select(is_normalize, unit, other)
     }
 
     /// Whether slot `index` adds to the sums: `None` outside an ubershader.
@@ -175,7 +183,7 @@ impl Lighting<'_> {
         let fog = self.uber_uniform(p.fog, 4);
         let fog_color = self.uber_uniform(p.fog_color, 4);
         let b = &mut self.b;
-        let (_, c) = normalize_with_length(b, eye, self.fast);
+        let c = normalize_parts(b, eye, self.fast).length;
         let largest = b.scalar(f64::from(f32::MAX));
         let c = b.binary(Binary::Min, c, largest);
         let [end, k_linear, k_exp, density] = [0, 1, 2, 3].map(|i| b.swizzle(fog, &[i]));

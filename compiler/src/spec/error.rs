@@ -64,6 +64,12 @@ pub enum SpecErrorKind {
     CubeFaces,
     /// A map's image file cannot be read, or is not a PNG lightc decodes.
     Image,
+    /// A declared range whose least value exceeds its greatest, or two
+    /// declared ranges that no input can meet at once.
+    EmptyRange,
+    /// A value of the scene itself (its default `model_view`) outside the
+    /// ranges it declares.
+    OutsideRanges,
 }
 
 /// The source line shown under a diagnostic, and where the caret goes on it.
