@@ -205,6 +205,24 @@ fn half_tier_has_no_glsl() {
     }
 }
 
+/// Issue 10, case 4: a `Half` scene with nothing left in f16 after folding
+/// refuses GLSL as every `Half` scene does.
+#[test]
+fn issue10_case4_half_without_lights_has_no_glsl() {
+    let out = lightc_with_stdin(
+        &["compile", "-", "--target", "glsl", "--stage", "vertex"],
+        b"Scene(accuracy: Half, lights: [])",
+    );
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let message = stderr(&out);
+    assert!(
+        message.starts_with("error: the `Half` accuracy tier cannot be compiled to GLSL"),
+        "{message}"
+    );
+    assert_eq!(message.matches("error:").count(), 1, "{message}");
+    assert!(stdout(&out).is_empty());
+}
+
 #[test]
 fn half_tier_bindings_leave_out_glsl_unless_asked() {
     // With no --target, the bindings embed what the tier compiles to.

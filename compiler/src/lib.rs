@@ -238,7 +238,15 @@ impl Compiled {
     }
 
     /// GLSL for one stage.
+    ///
+    /// The `Half` tier is refused whatever the scene folds to: a scene
+    /// whose lights all fold away computes nothing in f16, but the tier is
+    /// what the spec asks for, and the answer must not depend on how much
+    /// of the scene is constant (`docs/accuracy.md`).
     pub fn glsl(&self, version: GlslVersion, stage: Stage) -> Result<String, EmitError> {
+        if self.scene.accuracy == Accuracy::Half {
+            return Err(emit::half_glsl_error());
+        }
         emit::glsl(&self.lowered, version, stage)
     }
 

@@ -337,3 +337,42 @@ fn half_is_an_ordinary_tier() {
         "{error}"
     );
 }
+
+/// Issue 10, case 4: `Scene(accuracy: Half, lights: [])` folds to a
+/// program with no f16 node, and still refuses GLSL: the refusal follows
+/// the tier the spec asks for, not what the scene happens to fold to.
+#[test]
+fn issue10_case4_half_refuses_glsl_even_when_nothing_is_f16() {
+    for text in [
+        "Scene(accuracy: Half, lights: [])",
+        "Scene(accuracy: Half, lights: [], shading: PerFragment)",
+        "Scene(accuracy: Half, front: (diffuse: (0, 0, 0, 1)), lights: [(specular: (0, 0, 0, 1))])",
+    ] {
+        let scene = lightc::spec::parse(text.as_bytes(), "inline.ron").unwrap();
+        let compiled = lightc::compile(&scene, &Options::default()).unwrap();
+        assert!(!compiled.lowered().half, "{text}: folds to no f16");
+        for version in [
+            GlslVersion::Desktop(330),
+            GlslVersion::Es(300),
+            GlslVersion::Desktop(450),
+        ] {
+            for stage in Stage::ALL {
+                let error = compiled.glsl(version, stage).unwrap_err();
+                assert!(
+                    matches!(error, EmitError::Unsupported { tier: "Half", .. }),
+                    "{text}: {error:?}"
+                );
+            }
+        }
+        // WGSL and SPIR-V still compile, as for every `Half` scene.
+        compiled.wgsl().unwrap();
+        compiled.spirv().unwrap();
+        // The bindings' defaults and the runtime's targets agree.
+        assert!(
+            !lightc::build::Target::defaults_for(scene.accuracy)
+                .iter()
+                .any(|t| matches!(t, lightc::build::Target::Glsl(_)))
+        );
+        assert!(!lightc_runtime::Target::Glsl.accepts(scene.accuracy));
+    }
+}

@@ -160,6 +160,56 @@ const CASES: &[Case] = &[
         9,
         Some("lights[32]"),
     ),
+    // The value range (issue 10, cases 2 and 3).
+    case(
+        "issue10_case2_point_at_infinity",
+        Kind::PointOutOfRange,
+        4,
+        27,
+        Some("lights[0].position"),
+    ),
+    case(
+        "issue10_case2_colour_product",
+        Kind::OutOfRange,
+        4,
+        23,
+        Some("front.diffuse[0]"),
+    ),
+    case(
+        "issue10_case2_emission_plus_ambient",
+        Kind::OutOfRange,
+        3,
+        24,
+        Some("front.emission[0]"),
+    ),
+    case(
+        "issue10_case3_f32_max_colour",
+        Kind::OutOfRange,
+        4,
+        23,
+        Some("scene_ambient[0]"),
+    ),
+    case(
+        "point_w_rounds_to_zero",
+        Kind::PointOutOfRange,
+        2,
+        27,
+        Some("lights[0].position"),
+    ),
+    case(
+        "shape_sample_out_of_range",
+        Kind::PointOutOfRange,
+        5,
+        16,
+        Some("lights[0].shape"),
+    ),
+    case(
+        "colour_range",
+        Kind::OutOfRange,
+        2,
+        34,
+        Some("lights[0].specular[2]"),
+    ),
     case("not_affine", Kind::NotAffine, 6, 25, Some("model_view")),
     case("singular", Kind::Singular, 3, 17, Some("model_view")),
     case("nearly_singular", Kind::Singular, 3, 17, Some("model_view")),
@@ -501,12 +551,61 @@ fn range_edges() {
     );
     // -0.0 is not below 0.
     assert_eq!(ok("Scene(lights: [(linear_attenuation: -0.0)])"), Ok(()));
-    // f32::MAX itself is fine; twice it is not.
-    assert_eq!(ok("Scene(scene_ambient: (3.4028235e38, 0, 0, 1))"), Ok(()));
+    // The value range: colours within 2^10, other numbers within 2^126;
+    // beyond f32 is its own kind of error.
+    for colour in ["1024", "-1024", "1024.0", "0.5"] {
+        assert_eq!(
+            ok(&format!("Scene(scene_ambient: ({colour}, 0, 0, 1))")),
+            Ok(())
+        );
+    }
+    for colour in ["1024.0001", "-1025", "3.4028235e38"] {
+        assert_eq!(
+            bad(&format!("Scene(front: (emission: (0, {colour}, 0, 1)))")),
+            Some(Kind::OutOfRange),
+            "{colour}"
+        );
+    }
+    let most = "8.507059173023462e37"; // 2^126
+    assert_eq!(
+        ok(&format!(
+            "Scene(lights: [(position: ({most}, 0, -{most}, 1))])"
+        )),
+        Ok(())
+    );
+    assert_eq!(
+        ok(&format!(
+            "Scene(lights: [(linear_attenuation: {most}, spot_direction: ({most}, 0, 0))])"
+        )),
+        Ok(())
+    );
+    for value in ["8.507059173023463e37", "3.4028235e38", "-1e38"] {
+        assert_eq!(
+            bad(&format!(
+                "Scene(lights: [(spot_direction: (0, 0, {value}), spot_cutoff: 10)])"
+            )),
+            Some(Kind::OutOfRange),
+            "{value}"
+        );
+    }
     assert_eq!(
         bad("Scene(scene_ambient: (6.8e38, 0, 0, 1))"),
         Some(Kind::NotF32)
     );
+    // A light's point xyz / w: in range, or refused; w = 0 is directional.
+    assert_eq!(ok("Scene(lights: [(position: (1, 0, 0, 1e-30))])"), Ok(()));
+    assert_eq!(ok("Scene(lights: [(position: (0, 0, 0, 1e-40))])"), Ok(()));
+    for position in [
+        "(1, 0, 0, 1e-45)",
+        "(1e30, 0, 0, 1e-10)",
+        "(0, 0, 0, 1e-46)",
+    ] {
+        assert_eq!(
+            bad(&format!("Scene(lights: [(position: {position})])")),
+            Some(Kind::PointOutOfRange),
+            "{position}"
+        );
+    }
     for literal in ["inf", "+inf", "-inf", "NaN", "-NaN", "inff64", "NaNf64"] {
         assert_eq!(
             bad(&format!("Scene(front: (emission: (0, 0, {literal}, 1)))")),

@@ -234,8 +234,8 @@ fn check(param: Param, arg: &str, allowed: &str) -> String {
                 Range::Cutoff => format!("!((0.0..=90.0).contains(&{arg}) || {arg} == 180.0)"),
                 Range::NonNegative => format!("!{arg}.is_finite() || {arg} < 0.0"),
                 Range::Any => format!("!{arg}.is_finite()"),
-                Range::Unit | Range::TextureSize => {
-                    unreachable!("no runtime parameter is a texel or a texture size")
+                Range::Colour | Range::Unit | Range::TextureSize => {
+                    unreachable!("no scalar runtime parameter is a colour, a texel or a size")
                 }
             };
             let (value, stored) = if cutoff {

@@ -233,6 +233,19 @@ pub fn spirv_disassemble(words: &[u32]) -> Result<String, EmitError> {
     Ok(text)
 }
 
+/// The refusal of GLSL for the `Half` tier: [`Compiled::glsl`](crate::Compiled::glsl)
+/// gives it for every `Half` scene, [`glsl`] for every module with f16 in it.
+pub(crate) fn half_glsl_error() -> EmitError {
+    EmitError::Unsupported {
+        tier: "Half",
+        target: "GLSL",
+        reason: "it computes in f16, which GLSL has only through extensions \
+                 that naga's GLSL writer does not emit",
+        allowed: "`--target wgsl`, `spirv` or `spirv-asm` for `accuracy: Half`, \
+                  or `accuracy: Exact`, `Fast` or `Approximate` for GLSL",
+    }
+}
+
 /// GLSL source for one stage.
 ///
 /// The output follows GL's conventions (y up, depth −1 to 1), as naga's
@@ -241,14 +254,7 @@ pub fn spirv_disassemble(words: &[u32]) -> Result<String, EmitError> {
 pub fn glsl(lowered: &Lowered, version: GlslVersion, stage: Stage) -> Result<String, EmitError> {
     use naga::back::glsl;
     if lowered.half {
-        return Err(EmitError::Unsupported {
-            tier: "Half",
-            target: "GLSL",
-            reason: "it computes in f16, which GLSL has only through extensions \
-                     that naga's GLSL writer does not emit",
-            allowed: "`--target wgsl`, `spirv` or `spirv-asm` for `accuracy: Half`, \
-                      or `accuracy: Exact`, `Fast` or `Approximate` for GLSL",
-        });
+        return Err(half_glsl_error());
     }
     let mut binding_map = glsl::BindingMap::default();
     binding_map.insert(

@@ -29,7 +29,7 @@ mod value;
 mod verify;
 
 pub use builder::Builder;
-pub use round::{F16_MAX, down16, nearest16, up16};
+pub use round::{F16_MAX, down16, fits, nearest16, up16};
 pub use semantics::apply;
 pub use value::{Real, Value};
 pub use verify::VerifyError;

@@ -32,6 +32,27 @@ fn round16(x: f64, up: bool) -> f64 {
     q * step
 }
 
+/// Whether a float constant can hold `x`: `x` is finite and stays finite
+/// when rounded to the nearest value of the constant's type, `f16` when
+/// `half`, else `f32` (ties to even, as an emitted literal is rounded).
+///
+/// This is the one definition of "a finite f32 (f16) constant": the
+/// verifier checks every constant with it, the folder keeps a fold only
+/// when it holds, and the spec's value range (`spec::check`) lies inside
+/// it, so a checked scene's numbers always pass. `3.4028235e38`, the
+/// shortest decimal that reads back as `f32::MAX`, is a little above
+/// `f32::MAX` and holds; `3.4028236e38` rounds to infinity and does not.
+pub fn fits(x: f64, half: bool) -> bool {
+    if !x.is_finite() {
+        return false;
+    }
+    if half {
+        nearest16(x).is_finite()
+    } else {
+        (x as f32).is_finite()
+    }
+}
+
 /// The largest `f16` value at most `x`.
 pub fn down16(x: f64) -> f64 {
     round16(x, false)

@@ -8,8 +8,8 @@
 //! 3. it does not combine a vertex-stage value with a fragment-stage one
 //!    except through a [`Expr::Varying`], and a varying's operand is not a
 //!    fragment value;
-//! 4. constants are finite and representable in f32 (in f16, for `f16`
-//!    constants: at most 65504 in magnitude);
+//! 4. constants are finite and stay finite rounded to f32 (to f16, for
+//!    `f16` constants), as [`fits`](super::fits) defines it;
 //! 5. operands of one operation share one float precision; only
 //!    [`Expr::Convert`] changes it, and matrices are `f32`;
 //! 6. a sample names a declared texture whose texels fill its size, at a
@@ -57,12 +57,8 @@ impl Program {
             let expected = match &node.expr {
                 Expr::Const(c) => {
                     if let Const::Float { value, half, .. } = c {
-                        let (max, name) = if *half {
-                            (super::F16_MAX, "f16")
-                        } else {
-                            (f32::MAX as f64, "f32")
-                        };
-                        if value.iter().any(|x| !x.is_finite() || x.abs() > max) {
+                        let name = if *half { "f16" } else { "f32" };
+                        if !value.iter().all(|&x| super::fits(x, *half)) {
                             return fail(format!("constant {c} is not a finite {name}"));
                         }
                     }

@@ -2,7 +2,7 @@
 //! evaluating it gives, by the IR's own semantics ([`ir::apply`]).
 
 use super::Builder;
-use crate::ir::{self, Const, Expr, F16_MAX, Handle, Value};
+use crate::ir::{self, Const, Expr, Handle, Value};
 
 impl Builder {
     /// `expr`, whose operands are all constants, as the constant it
@@ -19,9 +19,11 @@ impl Builder {
         let c = ir::apply(expr, ty, &refs).to_const(ty)?;
         // A fold that would leave the finite world is left for the GPU to
         // compute, which keeps NaN and infinity out of emitted literals.
+        // The test is the verifier's own, `ir::fits`. A checked scene's
+        // folds never fail it (`spec::check` bounds the values they start
+        // from); the refusal is for programs built by hand.
         if let Const::Float { value, half, .. } = c {
-            let max = if half { F16_MAX } else { f32::MAX as f64 };
-            if value.iter().any(|x| !x.is_finite() || x.abs() > max) {
+            if !value.iter().all(|&x| ir::fits(x, half)) {
                 return None;
             }
         }

@@ -6,8 +6,8 @@ use super::error::{SpecError, SpecErrorKind as Kind};
 use super::locate::Locations;
 use super::schema::Range as Allowed;
 use super::{
-    Fog, FogMode, Light, LightShape, MAX_LIGHTS, MAX_POINT_LIGHTS, MAX_SAMPLES_PER_LIGHT, Material,
-    Scene,
+    Fog, FogMode, Light, LightShape, MAX_LIGHTS, MAX_MAGNITUDE, MAX_POINT_LIGHTS,
+    MAX_SAMPLES_PER_LIGHT, Material, Scene,
 };
 
 /// The text a scene was parsed from, so that errors can point into it.
@@ -30,8 +30,12 @@ pub(crate) struct Source<'a> {
 ///    - finite: no infinity and no NaN (ron reads `inf`, `-inf` and `NaN`,
 ///      and a literal too large for `f64`, such as `1e400`, reads as infinity);
 ///    - representable as `f32`, since the shaders compute in `f32`: rounded to
-///      the nearest `f32` it stays finite, so `3.4028235e38` (the shortest
-///      decimal for `f32::MAX`, a little above it) is accepted and `3.5e38` is not;
+///      the nearest `f32` it stays finite ([`ir::fits`](crate::ir::fits), the
+///      test the IR verifier applies to every constant);
+///    - inside the value range (`docs/spec-format.md`, "Value range"): a
+///      colour component at most [`MAX_COLOUR`](super::MAX_COLOUR) = 2¹⁰ in
+///      magnitude (the range OpenGL 2.1 §2.1.1 requires for colours), any
+///      other number at most [`MAX_MAGNITUDE`] = 2¹²⁶;
 ///    - in range, as `glLightfv` and `glMaterialfv` require (`GL_INVALID_VALUE`):
 ///      `shininess` and `spot_exponent` in [0, 128], `spot_cutoff` in [0, 90]
 ///      or exactly 180, and each attenuation 0 or more.
@@ -41,8 +45,8 @@ pub(crate) struct Source<'a> {
 /// 3. `model_view` is affine: its last row, element `[3]` of each column, is
 ///    (0, 0, 0, 1). The generated shaders treat it as an affine transform.
 /// 4. The upper 3×3 of `model_view`, rounded to `f32`, is invertible, and its
-///    inverse transpose, which carries normals, is finite in `f32`. The error
-///    gives the determinant.
+///    inverse transpose, which carries normals, is inside the value range
+///    (every entry at most `MAX_MAGNITUDE`). The error gives the determinant.
 /// 5. A spotlight (`spot_cutoff != 180`) has a `spot_direction` that the shaders
 ///    can normalise: some component non-zero in `f32`.
 /// 6. A directional light (`position.w == 0`) has an `xyz` that the shaders can
@@ -56,6 +60,11 @@ pub(crate) struct Source<'a> {
 ///    inside the sum, per fragment). A scene has at most one of a normal
 ///    map and a bump map (each replaces the normal), and a finite
 ///    `bump_scale`.
+/// 8. Each positional light's point, `xyz / w`, and each sample point of an
+///    area or linear light, is inside the value range in every coordinate
+///    (computed from the values rounded to `f32`, as the shaders see them).
+///    This is where `w → 0` is refused: a light that far away is written
+///    `w = 0` (`docs/spec-format.md`, "Value range").
 pub fn check(scene: &Scene) -> Result<(), SpecError> {
     check_source(scene, None)
 }
@@ -65,7 +74,7 @@ pub(crate) fn check_source(scene: &Scene, source: Option<&Source<'_>>) -> Result
     let checker = Checker { source };
     checker.light_count(scene)?;
 
-    checker.vector("scene_ambient", &scene.scene_ambient)?;
+    checker.colour("scene_ambient", &scene.scene_ambient)?;
     for (column, values) in scene.model_view.iter().enumerate() {
         checker.vector(&format!("model_view[{column}]"), values)?;
     }
@@ -84,6 +93,7 @@ pub(crate) fn check_source(scene: &Scene, source: Option<&Source<'_>>) -> Result
     checker.model_view(&scene.model_view)?;
     checker.textures(scene)?;
     checker.light_shapes(scene)?;
+    checker.light_points(scene)?;
     checker.light_directions(scene)
 }
 
@@ -140,6 +150,13 @@ impl Checker<'_> {
         Ok(())
     }
 
+    fn colour(&self, path: &str, values: &[f64]) -> Result<(), SpecError> {
+        for (index, &value) in values.iter().enumerate() {
+            self.number(&format!("{path}[{index}]"), value, Allowed::Colour)?;
+        }
+        Ok(())
+    }
+
     fn number(&self, path: &str, value: f64, allowed: Allowed) -> Result<(), SpecError> {
         if !value.is_finite() {
             // A literal such as `1e400` overflows `f64` and reads as infinity.
@@ -152,7 +169,7 @@ impl Checker<'_> {
                     path,
                     path,
                     format!("{path} is {written}, not representable as f32"),
-                    f32_allowed(),
+                    allowed.allowed(),
                 ),
                 None => self.error(
                     Kind::NotFinite,
@@ -164,13 +181,13 @@ impl Checker<'_> {
             });
         }
         // Rounding to the nearest f32, as the shaders' uniforms do, must stay finite.
-        if !(value as f32).is_finite() {
+        if !crate::ir::fits(value, false) {
             return Err(self.error(
                 Kind::NotF32,
                 path,
                 path,
                 format!("{path} is {}, not representable as f32", number(value)),
-                f32_allowed(),
+                allowed.allowed(),
             ));
         }
         if !allowed.contains(value) {
@@ -205,10 +222,10 @@ impl Checker<'_> {
 
     /// The numbers of the material `name` (`front` or `back`).
     fn material(&self, name: &str, material: &Material) -> Result<(), SpecError> {
-        self.vector(&format!("{name}.ambient"), &material.ambient)?;
-        self.vector(&format!("{name}.diffuse"), &material.diffuse)?;
-        self.vector(&format!("{name}.specular"), &material.specular)?;
-        self.vector(&format!("{name}.emission"), &material.emission)?;
+        self.colour(&format!("{name}.ambient"), &material.ambient)?;
+        self.colour(&format!("{name}.diffuse"), &material.diffuse)?;
+        self.colour(&format!("{name}.specular"), &material.specular)?;
+        self.colour(&format!("{name}.emission"), &material.emission)?;
         self.number(
             &format!("{name}.shininess"),
             material.shininess,
@@ -219,9 +236,9 @@ impl Checker<'_> {
     /// The numbers of the light `name` (`lights[i]`), its shape's included.
     fn light(&self, name: &str, light: &Light) -> Result<(), SpecError> {
         self.vector(&format!("{name}.position"), &light.position)?;
-        self.vector(&format!("{name}.ambient"), &light.ambient)?;
-        self.vector(&format!("{name}.diffuse"), &light.diffuse)?;
-        self.vector(&format!("{name}.specular"), &light.specular)?;
+        self.colour(&format!("{name}.ambient"), &light.ambient)?;
+        self.colour(&format!("{name}.diffuse"), &light.diffuse)?;
+        self.colour(&format!("{name}.specular"), &light.specular)?;
         self.vector(&format!("{name}.spot_direction"), &light.spot_direction)?;
         self.number(
             &format!("{name}.spot_exponent"),
@@ -258,11 +275,11 @@ impl Checker<'_> {
         self.number("fog.density", fog.density, Allowed::NonNegative)?;
         self.number("fog.start", fog.start, Allowed::Any)?;
         self.number("fog.end", fog.end, Allowed::Any)?;
-        self.vector("fog.color", &fog.color)?;
+        self.colour("fog.color", &fog.color)?;
         // Linear fog divides by end − start: the shader multiplies by its
-        // reciprocal, rounded to f32, which must be finite.
+        // reciprocal, which must be inside the value range.
         let reciprocal = 1.0 / (fog.end - fog.start);
-        if fog.mode == FogMode::Linear && !(reciprocal as f32).is_finite() {
+        if fog.mode == FogMode::Linear && !Allowed::Any.contains(reciprocal) {
             return Err(self.error(
                 Kind::FogRange,
                 "fog.end",
@@ -272,7 +289,7 @@ impl Checker<'_> {
                     number(fog.end),
                     number(fog.start)
                 ),
-                "an end that differs from start, by more than 3e-39",
+                "an end that differs from start, by more than 2^-126 (about 1.2e-38)",
             ));
         }
         Ok(())
@@ -315,6 +332,66 @@ impl Checker<'_> {
                     format!("the lights expand into more than {MAX_POINT_LIGHTS} point lights (lights[0..={index}] make {points})"),
                     format!("at most {MAX_POINT_LIGHTS} point lights in all once area and linear lights are expanded (MAX_POINT_LIGHTS)"),
                 ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Each positional light's point `xyz / w`, and each sample point of its
+    /// shape, lies inside the value range: the `w → 0` limit is refused.
+    ///
+    /// The point is computed as the shaders compute it, from the values
+    /// rounded to `f32` (a `w` that is not 0 but rounds to 0 in `f32` puts
+    /// the light at infinity there), and as the folder computes it, in
+    /// `f64` from the values as written; both must be in range.
+    fn light_points(&self, scene: &Scene) -> Result<(), SpecError> {
+        for (index, light) in scene.lights.iter().enumerate() {
+            if light.is_directional() {
+                continue;
+            }
+            let [x, y, z, w] = light.position;
+            let rounded = |v: f64| f64::from(v as f32);
+            let exact = [x / w, y / w, z / w];
+            let as_f32 = [x, y, z].map(|v| rounded(v) / rounded(w));
+            let in_range = |p: &[f64; 3]| p.iter().all(|&c| Allowed::Any.contains(c));
+            if !in_range(&exact) || !in_range(&as_f32) {
+                let field = format!("lights[{index}].position");
+                let message = if rounded(w) == 0.0 {
+                    format!(
+                        "{field} has w = {}, which is not 0 but rounds to 0 in the shaders' f32, where xyz / w is not a point",
+                        number(w)
+                    )
+                } else {
+                    let point = if in_range(&exact) { as_f32 } else { exact };
+                    format!(
+                        "{field} {} puts the light at {}, beyond 2^126 (about 8.5e37): its w is too close to 0 for a light at a point",
+                        tuple(&light.position),
+                        tuple(&point.map(significant)),
+                    )
+                };
+                return Err(self.error(
+                    Kind::PointOutOfRange,
+                    &field,
+                    &field,
+                    message,
+                    "w = 0 for a light at infinity (a directional light), or a w that keeps x/w, y/w and z/w within 2^126 (MAX_MAGNITUDE)",
+                ));
+            }
+            for (k, offset) in light.shape.offsets().iter().enumerate() {
+                let sample: [f64; 3] = std::array::from_fn(|c| exact[c] + offset[c]);
+                if !in_range(&sample) {
+                    let field = format!("lights[{index}].shape");
+                    return Err(self.error(
+                        Kind::PointOutOfRange,
+                        &field,
+                        &field,
+                        format!(
+                            "lights[{index}] has a sample point at {} (sample {k}), beyond 2^126 (about 8.5e37)",
+                            tuple(&sample.map(significant)),
+                        ),
+                        "a shape whose sample points, the light's point plus up to half of each edge, stay within 2^126 (MAX_MAGNITUDE) in every coordinate",
+                    ));
+                }
             }
         }
         Ok(())
@@ -499,13 +576,14 @@ impl Checker<'_> {
         // The shaders see the matrix rounded to f32, where a tiny entry may become 0.
         let rounded = m.map(|column| column.map(|x| f64::from(x as f32)));
         let (determinant, inverse) = inverse3(&rounded);
-        let fits = determinant != 0.0 && inverse.iter().flatten().all(|&x| (x as f32).is_finite());
+        let fits =
+            determinant != 0.0 && inverse.iter().flatten().all(|&x| x.abs() <= MAX_MAGNITUDE);
         if !fits {
             let message = if determinant == 0.0 {
                 "model_view's upper 3x3 is singular (determinant 0)".to_owned()
             } else {
                 format!(
-                    "model_view's upper 3x3 is too close to singular (determinant {}): its inverse transpose does not fit in f32",
+                    "model_view's upper 3x3 is too close to singular (determinant {}): its inverse transpose has entries beyond 2^126",
                     number(significant(determinant))
                 )
             };
@@ -519,13 +597,6 @@ impl Checker<'_> {
         }
         Ok(())
     }
-}
-
-fn f32_allowed() -> String {
-    format!(
-        "a magnitude that rounds to at most f32::MAX, {:e}",
-        f32::MAX
-    )
 }
 
 /// The determinant of the upper 3×3 of column-major `m`, and its inverse (column-major).

@@ -33,6 +33,9 @@ pub enum SpecErrorKind {
     NotFinite,
     /// A finite number too large for `f32`, which the shaders compute in.
     NotF32,
+    /// A positional light whose point `xyz / w`, or one of whose sample
+    /// points, lies outside the value range: `w` too close to 0.
+    PointOutOfRange,
     /// More than [`MAX_LIGHTS`](super::MAX_LIGHTS) lights.
     TooManyLights,
     /// `model_view`'s last row is not (0, 0, 0, 1).

@@ -509,6 +509,31 @@ impl Texture {
 /// and 32 keeps the worst-case shader comfortably inside every driver's limits.
 pub const MAX_LIGHTS: usize = 32;
 
+/// The largest magnitude of any number in a spec: 2¹²⁶ ≈ 8.5e37, a
+/// quarter of `f32`'s range (`docs/spec-format.md`, "Value range").
+///
+/// Every value the shaders compute from spec values is a sum, difference
+/// or product of a few of them; inside 2¹²⁶ the sums and differences
+/// that matter (a light's point minus a vertex within [`MAX_VERTEX`], the
+/// scaled normalisations, fog's `end − c`) stay finite in `f32`, as do the
+/// constants the folder makes from them.
+pub const MAX_MAGNITUDE: f64 = 8.507_059_173_023_462e37;
+
+/// The largest magnitude of a colour component: 2¹⁰ = 1024, the range
+/// OpenGL 2.1 §2.1.1 requires for colours ("only up to 2¹⁰").
+///
+/// A product of two colours is then at most 2²⁰, and times the largest
+/// attenuation (2¹⁰⁰, [`MIN_ATTENUATION_DENOMINATOR`](crate::lighting::MIN_ATTENUATION_DENOMINATOR))
+/// and the largest lobe weight still far inside `f32`, so no light's term
+/// can be infinite and no `0 · ∞` can reach the sum.
+pub const MAX_COLOUR: f64 = 1024.0;
+
+/// The largest eye-space vertex coordinate for which lightc promises
+/// finite intermediate values: 2¹²⁵ ≈ 4.3e37 (`docs/spec-format.md`,
+/// "Value range"). A light's point within [`MAX_MAGNITUDE`] minus such a
+/// vertex, and that vector's length, stay finite in `f32`.
+pub const MAX_VERTEX: f64 = 4.253_529_586_511_731e37;
+
 /// The identity matrix, the default `model_view`.
 pub const IDENTITY: [[f64; 4]; 4] = [
     [1.0, 0.0, 0.0, 0.0],

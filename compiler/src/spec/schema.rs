@@ -65,13 +65,15 @@ pub(crate) enum Shape {
 /// The allowed range of one number.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Range {
-    /// Any finite number.
+    /// Any number of magnitude at most [`MAX_MAGNITUDE`](super::MAX_MAGNITUDE).
     Any,
+    /// A colour component: magnitude at most [`MAX_COLOUR`](super::MAX_COLOUR).
+    Colour,
     /// `shininess` and `spot_exponent`: [0, 128].
     Exponent,
     /// `spot_cutoff`: [0, 90] or 180.
     Cutoff,
-    /// Attenuations: 0 or more.
+    /// Attenuations and fog density: 0 or more (and at most `MAX_MAGNITUDE`).
     NonNegative,
     /// Texel components: [0, 1].
     Unit,
@@ -83,10 +85,11 @@ impl Range {
     /// What the range allows, in words.
     pub(crate) fn allowed(self) -> &'static str {
         match self {
-            Range::Any => "a finite number",
+            Range::Any => "a number from -2^126 to 2^126 (about 8.5e37, MAX_MAGNITUDE)",
+            Range::Colour => "a colour component from -1024 to 1024 (2^10, MAX_COLOUR)",
             Range::Exponent => "0 to 128 inclusive",
             Range::Cutoff => "0 to 90 inclusive, or exactly 180 (no spotlight)",
-            Range::NonNegative => "0 or more",
+            Range::NonNegative => "0 or more, at most 2^126 (about 8.5e37, MAX_MAGNITUDE)",
             Range::Unit => "0 to 1 inclusive",
             Range::TextureSize => "a power of two from 1 to 256 (MAX_TEXTURE_SIZE)",
         }
@@ -95,10 +98,11 @@ impl Range {
     /// Whether `value` is in the range (finiteness is checked on its own).
     pub(crate) fn contains(self, value: f64) -> bool {
         match self {
-            Range::Any => true,
+            Range::Any => value.abs() <= super::MAX_MAGNITUDE,
+            Range::Colour => value.abs() <= super::MAX_COLOUR,
             Range::Exponent => (0.0..=128.0).contains(&value),
             Range::Cutoff => (0.0..=90.0).contains(&value) || value == 180.0,
-            Range::NonNegative => value >= 0.0,
+            Range::NonNegative => (0.0..=super::MAX_MAGNITUDE).contains(&value),
             Range::Unit => (0.0..=1.0).contains(&value),
             Range::TextureSize => {
                 (1.0..=f64::from(super::MAX_TEXTURE_SIZE)).contains(&value)
@@ -167,7 +171,7 @@ impl Shape {
             Shape::Model => "`BlinnPhong`, `Phong`, `Lambert` or `NormalizedBlinnPhong`".into(),
             Shape::Accuracy => "`Exact`, `Fast`, `Approximate` or `Half`".into(),
             Shape::Bool => "`true` or `false`".into(),
-            Shape::Colour => "4 numbers `(r, g, b, a)`".into(),
+            Shape::Colour => "4 numbers `(r, g, b, a)`, each from -1024 to 1024".into(),
             Shape::Position => "4 numbers `(x, y, z, w)`, w = 0 for a directional light".into(),
             Shape::Direction => "3 numbers `(x, y, z)`".into(),
             Shape::Matrix => "4 columns of 4 numbers `((x, x, x, 0), (y, y, y, 0), (z, z, z, 0), (t, t, t, 1))`".into(),
@@ -311,9 +315,10 @@ fn child(shape: Shape, step: Step<'_>) -> Option<Shape> {
             _ => return None,
         },
         (Matrix, Step::Index(i)) if i < 4 => Column,
-        (Colour | Position | Direction | Column, Step::Index(i))
-            if shape.len().is_some_and(|n| i < n) =>
-        {
+        (Colour, Step::Index(i)) if i < 4 => Number {
+            range: Range::Colour,
+        },
+        (Position | Direction | Column, Step::Index(i)) if shape.len().is_some_and(|n| i < n) => {
             any
         }
         _ => return None,
