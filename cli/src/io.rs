@@ -33,7 +33,8 @@ pub fn load(input: &Input) -> anyhow::Result<Scene> {
     Ok(match input {
         // `spec::load` names the file in its own error.
         Input::Path(path) => lightc::spec::load(path)?,
-        Input::Stdin => lightc::spec::parse(&read(input)?, &input.name())?,
+        // Read through the spec reader, which stops one byte past the size limit.
+        Input::Stdin => lightc::spec::read(std::io::stdin().lock(), &input.name())?,
     })
 }
 

@@ -65,8 +65,10 @@ impl Default for Builder {
 
 /// A failure of [`Builder::generate`].
 ///
-/// `Debug` prints the same text as `Display`, so a build script that
-/// returns it from `main` or unwraps it shows the rendered message.
+/// `Display` is the whole message with one `error:` prefix. `Debug` is the
+/// same text without that prefix: a build script that returns the error
+/// from `main` gets Rust's own `Error: ` in front of it (one prefix, not
+/// `Error: error:`), and `.unwrap()` shows the message after its own words.
 #[derive(thiserror::Error)]
 pub enum BuildError {
     /// Neither `OUT_DIR` (which cargo sets for build scripts) nor
@@ -86,8 +88,10 @@ pub enum BuildError {
     /// A spec is invalid: the rendered message, as the CLI prints it.
     #[error(transparent)]
     Spec(#[from] SpecError),
-    /// Compiling or emitting failed (a lightc bug, reported rather than panicking).
-    #[error("error: internal compiler error in `{name}`, please report it: {source}")]
+    /// Compiling or emitting failed: a target the scene's tier cannot be
+    /// compiled to (`accuracy: Half` and GLSL), or a lightc bug, reported
+    /// rather than panicking.
+    #[error("{}", compile_message(name, source))]
     Compile {
         /// The module being generated.
         name: String,
@@ -106,7 +110,19 @@ pub enum BuildError {
 
 impl fmt::Debug for BuildError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        fmt::Display::fmt(self, f)
+        let message = self.to_string();
+        f.write_str(message.strip_prefix("error: ").unwrap_or(&message))
+    }
+}
+
+/// The message of [`BuildError::Compile`]: the user's error for a target
+/// the tier cannot be compiled to, an internal error otherwise.
+fn compile_message(name: &str, source: &crate::Error) -> String {
+    match source {
+        crate::Error::Emit(unsupported @ crate::EmitError::Unsupported { .. }) => {
+            format!("error: in `{name}`: {unsupported}")
+        }
+        other => format!("error: internal compiler error in `{name}`, please report it: {other}"),
     }
 }
 

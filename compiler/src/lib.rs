@@ -148,7 +148,10 @@ pub struct Options {
 }
 
 /// Any error lightc reports.
-#[derive(Debug, thiserror::Error)]
+///
+/// Its `Debug` is its `Display` without a leading `error: `, so that
+/// `fn main() -> Result<(), lightc::Error>` prints one prefix, Rust's `Error: `.
+#[derive(thiserror::Error)]
 pub enum Error {
     /// The spec is invalid.
     #[error(transparent)]
@@ -159,6 +162,13 @@ pub enum Error {
     /// A backend failed.
     #[error(transparent)]
     Emit(#[from] EmitError),
+}
+
+impl std::fmt::Debug for Error {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let message = self.to_string();
+        f.write_str(message.strip_prefix("error: ").unwrap_or(&message))
+    }
 }
 
 /// A compiled scene: its IR and the validated naga module.

@@ -210,6 +210,63 @@ const CASES: &[Case] = &[
         34,
         Some("lights[0].specular[2]"),
     ),
+    // Input limits and diagnostics (issue 10, cases 5 to 7).
+    case(
+        "issue10_case5_deep_brackets",
+        Kind::TooDeep,
+        3,
+        56,
+        Some("lights[0].position[0]"),
+    ),
+    case(
+        "issue10_case5_deep_fields",
+        Kind::TooDeep,
+        2,
+        262,
+        Some("front"),
+    ),
+    case(
+        "issue10_case6_long_line",
+        Kind::OutOfRange,
+        3,
+        742,
+        Some("lights[20].spot_cutoff"),
+    ),
+    case(
+        "issue10_case7_did_you_mean_field",
+        Kind::UnknownField,
+        2,
+        15,
+        Some("front.shinyness"),
+    ),
+    case(
+        "issue10_case7_did_you_mean_variant",
+        Kind::UnknownVariant,
+        2,
+        16,
+        Some("shading"),
+    ),
+    case(
+        "issue10_case7_did_you_mean_dynamic",
+        Kind::UnknownParam,
+        4,
+        15,
+        Some("dynamic[0]"),
+    ),
+    case(
+        "issue10_case7_model_view_is_not_a_parameter",
+        Kind::UnknownParam,
+        2,
+        17,
+        Some("dynamic[0]"),
+    ),
+    case(
+        "issue10_case7_fog_is_compile_time",
+        Kind::UnknownParam,
+        2,
+        38,
+        Some("dynamic[0]"),
+    ),
     case("not_affine", Kind::NotAffine, 6, 25, Some("model_view")),
     case("singular", Kind::Singular, 3, 17, Some("model_view")),
     case("nearly_singular", Kind::Singular, 3, 17, Some("model_view")),
@@ -844,4 +901,168 @@ fn never_panics() {
             }
         }
     }
+}
+
+/// Issue 10, cases 5 and 6: each input bomb is refused by its own limit,
+/// with a short message. (Time and memory are measured, not asserted:
+/// `docs/spec-format.md`, "Limits", has the table.)
+#[test]
+fn issue10_case5_and_6_bombs_are_refused_by_their_limits() {
+    let n = 100_000;
+    let lights = |element: &str, count: usize| {
+        let mut text = String::from("Scene(lights: [");
+        for _ in 0..count {
+            text.push_str(element);
+        }
+        text.push_str("])");
+        text
+    };
+    let bombs: Vec<(&str, Vec<u8>, Kind)> = vec![
+        ("( x 10^5", "(".repeat(n).into_bytes(), Kind::TooDeep),
+        ("[ x 10^5", "[".repeat(n).into_bytes(), Kind::TooDeep),
+        (
+            "fields x 10^5",
+            format!("Scene({}", "front: (".repeat(n)).into_bytes(),
+            Kind::TooDeep,
+        ),
+        (
+            "10^6 lights on one line",
+            lights("(position: (1, 2, 3, 1)), ", 1_000_000).into_bytes(),
+            Kind::TooLarge,
+        ),
+        (
+            "10^6 empty lights on one line",
+            lights("(),", 1_000_000).into_bytes(),
+            Kind::TooLarge,
+        ),
+        (
+            "3 x 10^5 empty lights, under the size limit",
+            lights("(),", 300_000).into_bytes(),
+            Kind::TooManyElements,
+        ),
+        (
+            "a 50 MB string",
+            format!("Scene(dynamic: [\"{}\"])", "a".repeat(50 << 20)).into_bytes(),
+            Kind::TooLarge,
+        ),
+        (
+            "a 50 MB file",
+            format!("Scene() // {}", "x".repeat(50 << 20)).into_bytes(),
+            Kind::TooLarge,
+        ),
+        (
+            "a string just under the size limit",
+            format!(
+                "Scene(dynamic: [\"{}\"])",
+                "a".repeat(spec::MAX_SPEC_BYTES - 100)
+            )
+            .into_bytes(),
+            Kind::UnknownParam,
+        ),
+        (
+            "an unknown field at the end of a long line",
+            format!(
+                "{}, {}: 1)",
+                lights("(position: (1, 2, 3, 1)), ", 30).trim_end_matches(')'),
+                "x".repeat(spec::MAX_SPEC_BYTES - 2000)
+            )
+            .into_bytes(),
+            Kind::UnknownField,
+        ),
+    ];
+    for (name, bytes, kind) in bombs {
+        let err = spec::parse(&bytes, "bomb.ron").expect_err(name);
+        let rendered = err.to_string();
+        assert_eq!(err.kind(), kind, "{name}:\n{rendered}");
+        assert!(rendered.len() < 4096, "{name}: {} bytes", rendered.len());
+        assert_eq!(rendered.matches("error:").count(), 1, "{name}");
+        if kind != Kind::TooLarge {
+            assert!(located(&err).is_some(), "{name}:\n{rendered}");
+            // The quoted line is an excerpt of at most EXCERPT_CHARS characters (and the `…`s).
+            let quoted = rendered.lines().nth(3).unwrap_or_default();
+            let excerpt = quoted.split_once(" | ").map_or("", |(_, line)| line);
+            assert!(
+                excerpt.chars().count() <= spec::EXCERPT_CHARS + 2,
+                "{name}: {quoted}"
+            );
+        }
+    }
+}
+
+/// A file over the limit is refused by `load` without being read whole,
+/// and `read` stops one byte past the limit.
+#[test]
+fn issue10_case5_load_and_read_refuse_a_large_input() {
+    let path = std::env::temp_dir().join(format!("lightc-large-{}.ron", std::process::id()));
+    std::fs::write(&path, vec![b' '; spec::MAX_SPEC_BYTES + 1]).unwrap();
+    let err = spec::load(&path).expect_err("too large");
+    assert_eq!(err.kind(), Kind::TooLarge);
+    assert!(
+        err.message()
+            .contains(&(spec::MAX_SPEC_BYTES + 1).to_string()),
+        "{err}"
+    );
+    std::fs::remove_file(&path).unwrap();
+    let endless = std::io::repeat(b' ');
+    let err = spec::read(endless, "<stdin>").expect_err("too large");
+    assert_eq!(err.kind(), Kind::TooLarge);
+    let ok = spec::read(&b"Scene()"[..], "<stdin>").expect("a small spec");
+    assert_eq!(ok, lightc::Scene::default());
+}
+
+/// Issue 10, case 7: "did you mean" for fields, variants and `dynamic`
+/// paths, reasons for the names that cannot be parameters, and one
+/// `error:` prefix in every rendering, `Debug` included.
+#[test]
+fn issue10_case7_suggestions_and_reasons() {
+    let help = |text: &str| {
+        let err = spec::parse(text.as_bytes(), "s.ron").expect_err(text);
+        (err.help().map(str::to_owned), err.message().to_owned())
+    };
+    for (text, suggestion) in [
+        ("Scene(front: (shinyness: 1))", "shininess"),
+        ("Scene(lights: [(positon: (0, 0, 1, 0))])", "position"),
+        ("Scene(shading: PerFragmnet)", "PerFragment"),
+        ("Scene(model: blinnphong)", "BlinnPhong"),
+        ("Scene(fog: (mode: Lineer))", "Linear"),
+        (
+            "Scene(lights: [()], dynamic: [\"lights[0].positon\"])",
+            "lights[0].position",
+        ),
+        ("Scene(dynamic: [\"frnot.diffuse\"])", "front.diffuse"),
+        ("Scene(dynamic: [\"scene_ambiant\"])", "scene_ambient"),
+        ("Scene(scene_ambeint: (0, 0, 0, 1))", "scene_ambient"),
+    ] {
+        assert_eq!(
+            help(text).0,
+            Some(format!("did you mean `{suggestion}`?")),
+            "{text}"
+        );
+    }
+    // Nothing close, or two names as close: no guess.
+    assert_eq!(help("Scene(fog: (mode: Exp3))").0, None);
+    assert_eq!(help("Scene(front: (colour: (1, 1, 1, 1)))").0, None);
+    // A light the scene lacks is not a misspelling.
+    assert_eq!(
+        help("Scene(lights: [()], dynamic: [\"lights[3].position\"])").0,
+        None
+    );
+    for (path, reason) in [
+        ("model_view", "always uniforms"),
+        ("projection", "always uniforms"),
+        ("fog.density", "fog is compile-time only"),
+        ("fog", "fog is compile-time only"),
+        ("textures.diffuse", "compile-time only"),
+        ("shading", "fixed at compile time"),
+        ("lights[0].shape", "shape is compile-time only"),
+    ] {
+        let (_, message) = help(&format!("Scene(lights: [()], dynamic: [\"{path}\"])"));
+        assert!(message.contains(reason), "{path}: {message}");
+    }
+    let err = spec::parse(b"Scene(front: (shinyness: 1))", "s.ron").unwrap_err();
+    let debug = format!("{err:?}");
+    assert!(!debug.starts_with("error:"), "{debug}");
+    assert_eq!(format!("Error: {debug}").matches("rror:").count(), 1);
+    let compile_error = lightc::Error::from(err);
+    assert_eq!(format!("{compile_error:?}").matches("error:").count(), 0);
 }

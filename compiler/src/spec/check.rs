@@ -168,7 +168,10 @@ impl Checker<'_> {
                     Kind::NotF32,
                     path,
                     path,
-                    format!("{path} is {written}, not representable as f32"),
+                    format!(
+                        "{path} is {}, not representable as f32",
+                        super::error::quote(written)
+                    ),
                     allowed.allowed(),
                 ),
                 None => self.error(

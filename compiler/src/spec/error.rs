@@ -65,14 +65,56 @@ pub enum SpecErrorKind {
     /// A cube map without exactly six faces, or with faces that are not
     /// squares of one size.
     CubeFaces,
+    /// A spec longer than [`MAX_SPEC_BYTES`](super::MAX_SPEC_BYTES).
+    TooLarge,
+    /// Brackets nested deeper than [`MAX_DEPTH`](super::MAX_DEPTH).
+    TooDeep,
+    /// A list, tuple or struct with more than
+    /// [`MAX_ELEMENTS`](super::MAX_ELEMENTS) elements.
+    TooManyElements,
 }
 
-/// The source line shown under a diagnostic, and where the caret goes on it.
+/// The most characters of a source line a diagnostic quotes: a window
+/// around the span, marked with `…` where the line goes on.
+pub const EXCERPT_CHARS: usize = 120;
+
+/// The most characters a message or its "allowed" part holds; longer text
+/// (a name or a number as the spec wrote it, however long) is cut with `…`.
+const MESSAGE_CHARS: usize = 600;
+
+/// The most characters of a name or a literal that a message quotes.
+pub(crate) const QUOTE_CHARS: usize = 40;
+
+/// `text`, cut to at most `max` characters with a trailing `…` when it is longer.
+pub(crate) fn shorten(text: &str, max: usize) -> std::borrow::Cow<'_, str> {
+    match text.char_indices().nth(max) {
+        None => std::borrow::Cow::Borrowed(text),
+        Some((cut, _)) => {
+            let keep = text[..cut]
+                .char_indices()
+                .nth(max.saturating_sub(1))
+                .map_or(cut, |(i, _)| i);
+            std::borrow::Cow::Owned(format!("{}…", &text[..keep]))
+        }
+    }
+}
+
+/// A name or literal from the spec, as a message quotes it: at most
+/// [`QUOTE_CHARS`] characters.
+pub(crate) fn quote(text: &str) -> std::borrow::Cow<'_, str> {
+    shorten(text, QUOTE_CHARS)
+}
+
+/// The excerpt of the source line shown under a diagnostic, and where the
+/// caret goes on it.
 #[derive(Clone, Debug, PartialEq, Eq)]
 struct Snippet {
     line: usize,
     column: usize,
+    /// At most [`EXCERPT_CHARS`] characters of the line, with `…` at a cut end.
     text: String,
+    /// The characters of `text` before the caret.
+    caret_at: usize,
     caret_len: usize,
 }
 
@@ -90,7 +132,11 @@ struct Snippet {
 /// ```
 ///
 /// Lines and columns are 1-based; columns count characters, not bytes, as ron's do.
-#[derive(Debug, thiserror::Error)]
+///
+/// Its `Debug` is the same diagnostic without the leading `error: `, so that
+/// `fn main() -> Result<(), SpecError>`, which prints `Error: ` and the
+/// `Debug`, shows one prefix, not `Error: error:`.
+#[derive(thiserror::Error)]
 #[error("{}", Rendered(self))]
 pub struct SpecError {
     /// Boxed, so that a `Result<_, SpecError>` stays two words wide.
@@ -106,19 +152,22 @@ struct Details {
     message: String,
     field: Option<String>,
     allowed: Option<String>,
+    help: Option<String>,
     snippet: Option<Snippet>,
 }
 
 impl SpecError {
     /// A new error with no location.
     pub(crate) fn new(kind: SpecErrorKind, file: &str, message: impl Into<String>) -> SpecError {
+        let message = message.into();
         SpecError {
             details: Box::new(Details {
                 kind,
-                file: file.to_owned(),
-                message: message.into(),
+                file: shorten(file, MESSAGE_CHARS).into_owned(),
+                message: shorten(&message, MESSAGE_CHARS).into_owned(),
                 field: None,
                 allowed: None,
+                help: None,
                 snippet: None,
             }),
             source: None,
@@ -126,25 +175,59 @@ impl SpecError {
     }
 
     /// Points the error at `span` (byte offsets) in `text`. The caret covers the
-    /// span's first line, at least one character.
+    /// span's first line, at least one character, within the excerpt.
+    ///
+    /// The excerpt is the line when it is at most [`EXCERPT_CHARS`]
+    /// characters long, else a window of that many around the span's start
+    /// (from up to a third of the window before it), so that a message
+    /// stays short however long the line: a spec on one line of megabytes
+    /// is quoted by 120 characters.
     pub(crate) fn at(mut self, text: &str, span: Range<usize>) -> SpecError {
         let (line, column) = locate::line_column(text, span.start);
-        let line_start = text[..floor_boundary(text, span.start)]
-            .rfind('\n')
-            .map_or(0, |n| n + 1);
-        let line_end = text[line_start..]
-            .find('\n')
-            .map_or(text.len(), |n| line_start + n);
-        let line_text = text[line_start..line_end]
-            .strip_suffix('\r')
-            .unwrap_or(&text[line_start..line_end]);
-        let start = floor_boundary(text, span.start.max(line_start));
-        let end = floor_boundary(text, span.end.min(line_start + line_text.len()).max(start));
+        let start = floor_boundary(text, span.start);
+        let line_start = text[..start].rfind('\n').map_or(0, |n| n + 1);
+        let mut line_end = text[start..].find('\n').map_or(text.len(), |n| start + n);
+        if line_end > start && text[..line_end].ends_with('\r') {
+            line_end -= 1;
+        }
+        // The window: back from the span's start by up to a third of the
+        // excerpt, then forward to the excerpt's length.
+        let back = EXCERPT_CHARS / 3;
+        let short = text[line_start..line_end]
+            .char_indices()
+            .nth(EXCERPT_CHARS)
+            .is_none();
+        let window_start = if short {
+            line_start
+        } else {
+            text[line_start..start]
+                .char_indices()
+                .rev()
+                .nth(back - 1)
+                .map_or(line_start, |(i, _)| line_start + i)
+        };
+        let before = text[window_start..start].chars().count();
+        let window_end = text[window_start..line_end]
+            .char_indices()
+            .nth(EXCERPT_CHARS)
+            .map_or(line_end, |(i, _)| window_start + i);
+        let cut_before = window_start > line_start;
+        let cut_after = window_end < line_end;
+        let mut excerpt = String::new();
+        if cut_before {
+            excerpt.push('…');
+        }
+        excerpt.push_str(&text[window_start..window_end]);
+        if cut_after {
+            excerpt.push('…');
+        }
+        let end = floor_boundary(text, span.end.clamp(start, window_end));
         let caret_len = text[start..end].chars().count().max(1);
         self.details.snippet = Some(Snippet {
             line,
             column,
-            text: line_text.to_owned(),
+            text: excerpt,
+            caret_at: before + usize::from(cut_before),
             caret_len,
         });
         self
@@ -158,7 +241,16 @@ impl SpecError {
 
     /// Says what would have been accepted.
     pub(crate) fn allowing(mut self, allowed: impl Into<String>) -> SpecError {
-        self.details.allowed = Some(allowed.into());
+        self.details.allowed = Some(shorten(&allowed.into(), MESSAGE_CHARS).into_owned());
+        self
+    }
+
+    /// Adds a `help:` line suggesting `name`, the allowed name closest to
+    /// what was written; nothing when there is none.
+    pub(crate) fn suggesting(mut self, name: Option<&str>) -> SpecError {
+        if let Some(name) = name {
+            self.details.help = Some(format!("did you mean `{}`?", quote(name)));
+        }
         self
     }
 
@@ -202,6 +294,18 @@ impl SpecError {
     pub fn allowed(&self) -> Option<&str> {
         self.details.allowed.as_deref()
     }
+
+    /// A hint, such as "did you mean `shininess`?" for a misspelt name.
+    pub fn help(&self) -> Option<&str> {
+        self.details.help.as_deref()
+    }
+}
+
+impl fmt::Debug for SpecError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let rendered = self.to_string();
+        f.write_str(rendered.strip_prefix("error: ").unwrap_or(&rendered))
+    }
 }
 
 /// Renders a [`SpecError`] as its full diagnostic.
@@ -215,6 +319,9 @@ impl fmt::Display for Rendered<'_> {
             write!(f, "\n --> {}", error.file)?;
             if let Some(allowed) = &error.allowed {
                 write!(f, "\n  = allowed: {allowed}")?;
+            }
+            if let Some(help) = &error.help {
+                write!(f, "\n  = help: {help}")?;
             }
             return Ok(());
         };
@@ -234,12 +341,15 @@ impl fmt::Display for Rendered<'_> {
         let pad: String = snippet
             .text
             .chars()
-            .take(snippet.column - 1)
+            .take(snippet.caret_at)
             .map(|c| if c == '\t' { '\t' } else { ' ' })
             .collect();
         write!(f, "\n{gutter} | {pad}{}", "^".repeat(snippet.caret_len))?;
         if let Some(allowed) = &error.allowed {
             write!(f, " allowed: {allowed}")?;
+        }
+        if let Some(help) = &error.help {
+            write!(f, "\n{gutter} = help: {help}")?;
         }
         Ok(())
     }

@@ -357,103 +357,133 @@ fn skip_attribute(tokens: &[Token], t: usize) -> usize {
 /// Splits `text` into tokens, dropping whitespace and comments. Also returns
 /// where an unterminated block comment starts.
 pub(crate) fn tokenize(text: &str) -> (Vec<Token>, Option<usize>) {
-    let mut tokens = Vec::new();
-    let mut unclosed_comment = None;
-    let mut i = 0;
-    while let Some(c) = char_at(text, i) {
-        let start = i;
-        let next = char_at(text, i + c.len_utf8());
-        let kind = match c {
-            _ if is_whitespace(c) => {
-                i += c.len_utf8();
-                continue;
-            }
-            '/' if next == Some('/') => {
-                i = text[i..].find('\n').map_or(text.len(), |n| i + n);
-                continue;
-            }
-            '/' if next == Some('*') => {
-                match block_comment_end(text, i) {
-                    Some(end) => i = end,
-                    None => {
-                        unclosed_comment = Some(i);
-                        i = text.len();
-                    }
-                }
-                continue;
-            }
-            '"' => {
-                i = quoted_end(text, i + 1, '"');
-                TokenKind::Text
-            }
-            '\'' => {
-                i = quoted_end(text, i + 1, '\'');
-                TokenKind::Text
-            }
-            'b' if next == Some('"') => {
-                i = quoted_end(text, i + 2, '"');
-                TokenKind::Text
-            }
-            'b' if next == Some('\'') => {
-                i = quoted_end(text, i + 2, '\'');
-                TokenKind::Text
-            }
-            'r' | 'b' if raw_string_start(text, i).is_some() => {
-                let (hashes, body) = raw_string_start(text, i).unwrap_or((0, i + 1));
-                i = raw_string_end(text, body, hashes);
-                TokenKind::Text
-            }
-            'r' if next == Some('#') && char_at(text, i + 2).is_some_and(is_ident_char) => {
-                i = ident_end(text, i + 2);
-                TokenKind::Ident
-            }
-            _ if c == '_' || c.is_alphabetic() => {
-                i = ident_end(text, i);
-                TokenKind::Ident
-            }
-            '0'..='9' | '+' | '-' | '.' => {
-                i = number_end(text, i);
-                TokenKind::Number
-            }
-            '(' | '[' | '{' => {
-                i += 1;
-                TokenKind::Open(match c {
-                    '(' => b')',
-                    '[' => b']',
-                    _ => b'}',
-                })
-            }
-            ')' | ']' | '}' => {
-                i += 1;
-                TokenKind::Close(c as u8)
-            }
-            ':' => {
-                i += 1;
-                TokenKind::Colon
-            }
-            ',' => {
-                i += 1;
-                TokenKind::Comma
-            }
-            '#' => {
-                i += 1;
-                TokenKind::Hash
-            }
-            '!' => {
-                i += 1;
-                TokenKind::Bang
-            }
-            _ => {
-                i += c.len_utf8();
-                TokenKind::Other
-            }
-        };
-        tokens.push(Token {
-            kind,
-            span: start..i,
-        });
+    let mut lexer = Lexer::new(text);
+    let tokens = lexer.by_ref().collect();
+    (tokens, lexer.unclosed_comment)
+}
+
+/// The tokens of a text, one at a time: what [`tokenize`] collects, and
+/// what the input limits (`limits.rs`) walk without storing any.
+pub(crate) struct Lexer<'a> {
+    text: &'a str,
+    i: usize,
+    /// Where an unterminated block comment starts, once the lexer has met it.
+    pub unclosed_comment: Option<usize>,
+}
+
+impl<'a> Lexer<'a> {
+    pub(crate) fn new(text: &'a str) -> Lexer<'a> {
+        Lexer {
+            text,
+            i: 0,
+            unclosed_comment: None,
+        }
     }
-    (tokens, unclosed_comment)
+}
+
+impl Iterator for Lexer<'_> {
+    type Item = Token;
+
+    fn next(&mut self) -> Option<Token> {
+        let text = self.text;
+        let mut i = self.i;
+        while let Some(c) = char_at(text, i) {
+            let start = i;
+            let next = char_at(text, i + c.len_utf8());
+            let kind = match c {
+                _ if is_whitespace(c) => {
+                    i += c.len_utf8();
+                    continue;
+                }
+                '/' if next == Some('/') => {
+                    i = text[i..].find('\n').map_or(text.len(), |n| i + n);
+                    continue;
+                }
+                '/' if next == Some('*') => {
+                    match block_comment_end(text, i) {
+                        Some(end) => i = end,
+                        None => {
+                            self.unclosed_comment = Some(i);
+                            i = text.len();
+                        }
+                    }
+                    continue;
+                }
+                '"' => {
+                    i = quoted_end(text, i + 1, '"');
+                    TokenKind::Text
+                }
+                '\'' => {
+                    i = quoted_end(text, i + 1, '\'');
+                    TokenKind::Text
+                }
+                'b' if next == Some('"') => {
+                    i = quoted_end(text, i + 2, '"');
+                    TokenKind::Text
+                }
+                'b' if next == Some('\'') => {
+                    i = quoted_end(text, i + 2, '\'');
+                    TokenKind::Text
+                }
+                'r' | 'b' if raw_string_start(text, i).is_some() => {
+                    let (hashes, body) = raw_string_start(text, i).unwrap_or((0, i + 1));
+                    i = raw_string_end(text, body, hashes);
+                    TokenKind::Text
+                }
+                'r' if next == Some('#') && char_at(text, i + 2).is_some_and(is_ident_char) => {
+                    i = ident_end(text, i + 2);
+                    TokenKind::Ident
+                }
+                _ if c == '_' || c.is_alphabetic() => {
+                    i = ident_end(text, i);
+                    TokenKind::Ident
+                }
+                '0'..='9' | '+' | '-' | '.' => {
+                    i = number_end(text, i);
+                    TokenKind::Number
+                }
+                '(' | '[' | '{' => {
+                    i += 1;
+                    TokenKind::Open(match c {
+                        '(' => b')',
+                        '[' => b']',
+                        _ => b'}',
+                    })
+                }
+                ')' | ']' | '}' => {
+                    i += 1;
+                    TokenKind::Close(c as u8)
+                }
+                ':' => {
+                    i += 1;
+                    TokenKind::Colon
+                }
+                ',' => {
+                    i += 1;
+                    TokenKind::Comma
+                }
+                '#' => {
+                    i += 1;
+                    TokenKind::Hash
+                }
+                '!' => {
+                    i += 1;
+                    TokenKind::Bang
+                }
+                _ => {
+                    i += c.len_utf8();
+                    TokenKind::Other
+                }
+            };
+            self.i = i;
+            return Some(Token {
+                kind,
+                span: start..i,
+            });
+        }
+        self.i = i;
+        None
+    }
 }
 
 /// ron's whitespace (Rust's `Pattern_White_Space`); anything else is a token.

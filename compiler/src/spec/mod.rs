@@ -6,16 +6,19 @@
 
 mod check;
 mod error;
+mod limits;
 mod locate;
 mod param;
 mod parse;
 mod raw;
 pub(crate) mod schema;
+mod suggest;
 
 pub use check::check;
-pub use error::{SpecError, SpecErrorKind};
+pub use error::{EXCERPT_CHARS, SpecError, SpecErrorKind};
+pub use limits::{MAX_DEPTH, MAX_ELEMENTS, MAX_SPEC_BYTES};
 pub use param::{LightField, MaterialField, Param, Side};
-pub use parse::{load, parse};
+pub use parse::{load, parse, read};
 pub use raw::{RawFog, RawLight, RawMaterial, RawScene, RawTextures};
 
 /// How often the lighting equation is evaluated.

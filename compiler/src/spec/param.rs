@@ -108,9 +108,13 @@ impl Param {
     /// names none. `lights` is the number of lights and `has_back` whether
     /// the scene has a back material, both needed to judge the path.
     pub fn parse_path(path: &str, lights: usize, has_back: bool) -> Result<Vec<Param>, String> {
-        let unknown = || format!("`{path}` is not a parameter");
+        let written = super::error::quote(path);
+        let unknown = || format!("`{written}` is not a parameter");
         if path == "scene_ambient" {
             return Ok(vec![Param::SceneAmbient]);
+        }
+        if let Some(reason) = not_a_parameter(path) {
+            return Err(format!("`{written}` is not a parameter: {reason}"));
         }
         let (head, field) = match path.split_once('.') {
             Some((head, field)) => (head, Some(field)),
@@ -123,7 +127,7 @@ impl Param {
         } {
             if side == Side::Back && !has_back {
                 return Err(format!(
-                    "`{path}` names the back material, but the scene has none (back faces use `front`)"
+                    "`{written}` names the back material, but the scene has none (back faces use `front`)"
                 ));
             }
             return match field {
@@ -145,7 +149,7 @@ impl Param {
             .ok_or_else(unknown)?;
         if index >= lights {
             return Err(format!(
-                "`{path}` names light {index}, but the scene has {lights} light(s)"
+                "`{written}` names light {index}, but the scene has {lights} light(s)"
             ));
         }
         match field {
@@ -159,6 +163,31 @@ impl Param {
                 .map(|&(f, _)| vec![Param::Light(index, f)])
                 .ok_or_else(unknown),
         }
+    }
+
+    /// The path a misspelt `dynamic` entry most likely meant, among every
+    /// parameter path of a scene with `lights` lights (and a back material
+    /// when `has_back`): `lights[0].position` for `lights[0].positon`.
+    pub(crate) fn suggestion(path: &str, lights: usize, has_back: bool) -> Option<String> {
+        let mut paths = vec!["scene_ambient".to_owned()];
+        let sides: &[&str] = if has_back {
+            &["front", "back"]
+        } else {
+            &["front"]
+        };
+        for side in sides {
+            paths.push((*side).to_owned());
+            paths.extend(MATERIAL_FIELDS.iter().map(|(_, n)| format!("{side}.{n}")));
+        }
+        for index in 0..lights {
+            paths.push(format!("lights[{index}]"));
+            paths.extend(
+                LIGHT_FIELDS
+                    .iter()
+                    .map(|(_, n)| format!("lights[{index}].{n}")),
+            );
+        }
+        super::suggest::closest(path, paths.iter().map(String::as_str)).map(str::to_owned)
     }
 
     /// An identifier for generated code: `lights_0_position`, `front_shininess`.
@@ -230,6 +259,30 @@ impl Param {
             }
         }
     }
+}
+
+/// Why a field of the spec that is not a parameter cannot be one, for the
+/// fields where that is known.
+fn not_a_parameter(path: &str) -> Option<&'static str> {
+    let head = path.split(['.', '[']).next().unwrap_or(path);
+    Some(match head {
+        "model_view" | "projection" | "normal_matrix" => {
+            "the transforms (model_view, the projection and the normal matrix) are always uniforms, set with every draw (docs/abi.md), and are never listed"
+        }
+        "fog" => {
+            "fog is compile-time only: its mode and parameters are folded into the shader, so a change of fog is a new compile"
+        }
+        "textures" => {
+            "texture maps are compile-time only: their texels are part of the spec and of the bindings"
+        }
+        "shading" | "model" | "accuracy" | "local_viewer" | "two_side" | "separate_specular"
+        | "normalize" => "it chooses the shader's code, so it is fixed at compile time",
+        "lights" if path.ends_with(".shape") => {
+            "a light's shape is compile-time only: it decides how many point lights the shader sums"
+        }
+        "lights" if path == "lights" => "the lights are listed one by one, as `lights[N]`",
+        _ => return None,
+    })
 }
 
 impl fmt::Display for Param {

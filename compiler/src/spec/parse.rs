@@ -6,10 +6,12 @@ use std::path::Path;
 use ron::error::{Error as RonError, SpannedError};
 
 use super::check::{self, Source};
-use super::error::{SpecError, SpecErrorKind as Kind};
+use super::error::{SpecError, SpecErrorKind as Kind, quote};
+use super::limits;
 use super::locate::{self, Locations, Token, TokenKind};
 use super::raw::{RawFog, RawLight, RawMaterial, RawScene};
 use super::schema::{self, Shape};
+use super::suggest;
 use super::{Fog, Light, Material, Param, Scene};
 
 /// Parses, resolves and checks a spec from its bytes.
@@ -23,14 +25,20 @@ use super::{Fog, Light, Material, Param, Scene};
 /// ron's `IMPLICIT_SOME`, so fields are written bare, and `back` takes
 /// `None`, `Some((...))` or a bare `(...)`. Struct names are optional, but
 /// when given they must be right: `Scene(...)`, `Material(...)`, `Light(...)`.
+///
+/// The input limits come first ([`MAX_SPEC_BYTES`](super::MAX_SPEC_BYTES),
+/// [`MAX_DEPTH`](super::MAX_DEPTH), [`MAX_ELEMENTS`](super::MAX_ELEMENTS)),
+/// before ron or the span scanner allocate anything per token or level.
+/// The span scanner itself runs only to report an error.
 pub fn parse(source: &[u8], file_name: &str) -> Result<Scene, SpecError> {
+    limits::check_size(Some(source.len()), file_name)?;
     let text = match std::str::from_utf8(source) {
         Ok(text) => text,
         Err(err) => return Err(not_utf8(source, &err, file_name)),
     };
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let locations = Locations::scan(text);
-    if locations.tokens.is_empty() && locations.unclosed_comment.is_none() {
+    let prescan = limits::prescan(text, file_name)?;
+    if !prescan.has_tokens && prescan.unclosed_comment.is_none() {
         return Err(SpecError::new(
             Kind::Empty,
             file_name,
@@ -42,35 +50,76 @@ pub fn parse(source: &[u8], file_name: &str) -> Result<Scene, SpecError> {
         ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
     let raw: RawScene = options
         .from_str(text)
-        .map_err(|err| from_ron(&err, text, &locations, file_name))?;
+        .map_err(|err| from_ron(&err, text, &Locations::scan(text), file_name))?;
     let dynamic = raw.dynamic.clone();
     let mut scene = resolve(raw);
     if let Some(paths) = dynamic {
-        scene.dynamic = resolve_dynamic(&paths, &scene, text, &locations, file_name)?;
+        scene.dynamic = resolve_dynamic(&paths, &scene, text, file_name)?;
     }
-    check::check_source(
-        &scene,
-        Some(&Source {
+    // The checks run without spans first; only a failure scans for them,
+    // and the same checks, run again, point into the text.
+    if let Err(unlocated) = check::check(&scene) {
+        let locations = Locations::scan(text);
+        let source = Source {
             text,
             locations: &locations,
             file: file_name,
-        }),
-    )?;
+        };
+        return Err(check::check_source(&scene, Some(&source))
+            .err()
+            .unwrap_or(unlocated));
+    }
     Ok(scene)
 }
 
 /// Reads the file at `path` and [`parse`]s it, naming it as `path` is displayed.
+///
+/// A file longer than [`MAX_SPEC_BYTES`](super::MAX_SPEC_BYTES) is refused
+/// before it is read: at most one byte more than the limit is read.
 pub fn load(path: &Path) -> Result<Scene, SpecError> {
     let file_name = path.display().to_string();
-    match std::fs::read(path) {
-        Ok(bytes) => parse(&bytes, &file_name),
-        Err(err) => Err(SpecError::new(
+    let io_error = |err: std::io::Error| {
+        SpecError::new(
             Kind::Io,
             &file_name,
             format!("cannot read {file_name}: {err}"),
         )
-        .with_source(err)),
+        .with_source(err)
+    };
+    let file = std::fs::File::open(path).map_err(io_error)?;
+    let known_len = file
+        .metadata()
+        .ok()
+        .and_then(|m| usize::try_from(m.len()).ok());
+    if let Some(len) = known_len.filter(|&len| len > super::MAX_SPEC_BYTES) {
+        limits::check_size(Some(len), &file_name)?;
     }
+    read(file, &file_name)
+}
+
+/// Reads a spec from `reader` (standard input, say) and [`parse`]s it,
+/// naming it `file_name` in diagnostics.
+///
+/// At most one byte more than [`MAX_SPEC_BYTES`](super::MAX_SPEC_BYTES) is
+/// read: a longer input is refused without being read whole.
+pub fn read(reader: impl std::io::Read, file_name: &str) -> Result<Scene, SpecError> {
+    use std::io::Read as _;
+    let mut bytes = Vec::new();
+    reader
+        .take(super::MAX_SPEC_BYTES as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|err| {
+            SpecError::new(
+                Kind::Io,
+                file_name,
+                format!("cannot read {file_name}: {err}"),
+            )
+            .with_source(err)
+        })?;
+    if bytes.len() > super::MAX_SPEC_BYTES {
+        limits::check_size(None, file_name)?;
+    }
+    parse(&bytes, file_name)
 }
 
 /// Applies OpenGL's initial values to every field that was left out.
@@ -129,7 +178,6 @@ fn resolve_dynamic(
     paths: &[String],
     scene: &Scene,
     text: &str,
-    locations: &Locations,
     file_name: &str,
 ) -> Result<Vec<Param>, SpecError> {
     let mut params = Vec::new();
@@ -138,10 +186,17 @@ fn resolve_dynamic(
             Ok(found) => params.extend(found),
             Err(message) => {
                 let field = format!("dynamic[{index}]");
+                // A suggestion only for a name that is no parameter at all, not
+                // for a light or back material the scene lacks.
+                let suggestion = message
+                    .ends_with("is not a parameter")
+                    .then(|| Param::suggestion(path, scene.lights.len(), scene.back.is_some()))
+                    .flatten();
                 let error = SpecError::new(Kind::UnknownParam, file_name, message)
                     .in_field(Some(field.as_str()))
-                    .allowing(super::param::ALLOWED_PATHS);
-                return Err(match locations.span_of(&field) {
+                    .allowing(super::param::ALLOWED_PATHS)
+                    .suggesting(suggestion.as_deref());
+                return Err(match Locations::scan(text).span_of(&field) {
                     Some(span) => error.at(text, span),
                     None => error,
                 });
@@ -405,7 +460,10 @@ impl<'a> Culprit<'a> {
             RonError::ExpectedDifferentStructName { expected, found } => self
                 .error(
                     Kind::WrongStructName,
-                    format!("wrong struct name `{found}`, expected `{expected}`"),
+                    format!(
+                        "wrong struct name `{}`, expected `{expected}`",
+                        quote(found)
+                    ),
                 )
                 .allowing(format!("`{expected}(...)`, or `(...)` with no name")),
             RonError::NoSuchStructField {
@@ -415,8 +473,12 @@ impl<'a> Culprit<'a> {
                 expected, found, ..
             } => {
                 let noun = self.shape.map_or("a variant", Shape::noun);
-                self.error(Kind::UnknownVariant, format!("`{found}` is not {noun}"))
-                    .allowing(one_of(expected))
+                self.error(
+                    Kind::UnknownVariant,
+                    format!("`{}` is not {noun}", quote(found)),
+                )
+                .allowing(one_of(expected))
+                .suggesting(suggest::closest(found, expected.iter().copied()))
             }
             RonError::MissingStructField { field: name, .. } => self.missing_field(name),
             RonError::DuplicateStructField { field: name, .. } => self
@@ -447,11 +509,12 @@ impl<'a> Culprit<'a> {
         SpecError::new(
             Kind::UnknownField,
             self.file_name,
-            format!("unknown field `{found}` in {owner}"),
+            format!("unknown field `{}` in {owner}", quote(found)),
         )
         .at(self.text, self.span.clone())
         .in_field(Some(unknown))
         .allowing(one_of(expected))
+        .suggesting(suggest::closest(found, expected.iter().copied()))
     }
 
     /// A required field left out: only a texture pattern's fields are required.
@@ -654,7 +717,7 @@ impl<'a> Culprit<'a> {
                 .syntax("expected `]`".to_owned())
                 .allowing("a `,` and another element, or `]` to close the list"),
             RonError::SuggestRawIdentifier(name) | RonError::InvalidIdentifier(name) => self
-                .syntax(format!("`{name}` is not a valid field name"))
+                .syntax(format!("`{}` is not a valid field name", quote(name)))
                 .allowing("a field name: letters, digits and `_`, not starting with a digit"),
             RonError::ExpectedIdentifier => self
                 .syntax(format!("expected a field name or `)`, found {found}"))
@@ -684,7 +747,7 @@ impl<'a> Culprit<'a> {
             }
             RonError::Eof => self.syntax("unexpected end of the file".to_owned()),
             RonError::NoSuchExtension(name) => self
-                .syntax(format!("no RON extension is named `{name}`"))
+                .syntax(format!("no RON extension is named `{}`", quote(name)))
                 .allowing(
                     "`implicit_some`, `unwrap_newtypes`, `unwrap_variant_newtypes`, `explicit_struct_names`",
                 ),
@@ -724,7 +787,7 @@ fn describe(text: &str, locations: &Locations, index: usize) -> String {
 }
 
 /// The innermost of `path` and its parents that the scene has, or `None` for the scene itself.
-fn known(path: Option<&str>) -> Option<String> {
+pub(crate) fn known(path: Option<&str>) -> Option<String> {
     let mut path = path?;
     while schema::shape_of(path).is_none() {
         path = schema::parent(path)?;
