@@ -57,7 +57,7 @@ fn layout_matches_naga_for_every_spec_and_every_parameter() {
         let name = path.display().to_string();
         check_against_naga(
             &name,
-            &lightc::compile(&scene, &Options::default()).unwrap(),
+            &lightc_tests::compile(&scene, &Options::default()).unwrap(),
         );
         let dynamic = Scene {
             dynamic: lightc_tests::random::all_params(&scene),
@@ -65,7 +65,7 @@ fn layout_matches_naga_for_every_spec_and_every_parameter() {
         };
         check_against_naga(
             &format!("{name}, all dynamic"),
-            &lightc::compile(&dynamic, &Options::default()).unwrap(),
+            &lightc_tests::compile(&dynamic, &Options::default()).unwrap(),
         );
     }
 }
@@ -104,7 +104,7 @@ fn scalars_pack_after_a_vec3() {
         "inline.ron",
     )
     .unwrap();
-    let compiled = lightc::compile(&scene, &Options::default()).unwrap();
+    let compiled = lightc_tests::compile(&scene, &Options::default()).unwrap();
     let members = &compiled.uniform_layout().members;
     assert_eq!((members[3].offset, members[3].size), (176, 12));
     assert_eq!((members[4].offset, members[4].size), (188, 4));

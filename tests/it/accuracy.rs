@@ -27,7 +27,7 @@ fn cheaper_tiers_are_finite_on_every_spec_and_random_scene() {
         .collect();
     scenes.extend((0..300).map(|_| random::scene(&mut rng)));
     for (scene, accuracy) in scenes.iter().flat_map(|s| CHEAPER.map(|a| (s, a))) {
-        let compiled = lightc::compile(&tier(scene, accuracy), &Options::default()).unwrap();
+        let compiled = lightc_tests::compile(&tier(scene, accuracy), &Options::default()).unwrap();
         for _ in 0..8 {
             let (position, normal) = random::sample(&mut rng);
             let sample = Sample { position, normal };
@@ -60,7 +60,8 @@ fn cheaper_tiers_match_gl_where_their_approximations_are_exact() {
             light.spot_exponent = 0.0;
         }
         for accuracy in CHEAPER {
-            let compiled = lightc::compile(&tier(&scene, accuracy), &Options::default()).unwrap();
+            let compiled =
+                lightc_tests::compile(&tier(&scene, accuracy), &Options::default()).unwrap();
             for _ in 0..8 {
                 let (position, normal) = random::sample(&mut rng);
                 let len = normal.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -88,7 +89,8 @@ fn fast_keeps_gl_powers_and_per_fragment_normals() {
     let mut rng = Rng::new(0xfa51);
     for _ in 0..300 {
         let scene = random::scene(&mut rng);
-        let compiled = lightc::compile(&tier(&scene, Accuracy::Fast), &Options::default()).unwrap();
+        let compiled =
+            lightc_tests::compile(&tier(&scene, Accuracy::Fast), &Options::default()).unwrap();
         for _ in 0..8 {
             let (position, normal) = random::sample(&mut rng);
             for face in [Face::Front, Face::Back] {
@@ -128,7 +130,7 @@ fn schlick_power_is_exact_at_its_ends_and_keeps_zero_to_the_zero() {
             }],
             ..Scene::default()
         };
-        let compiled = lightc::compile(&scene, &Options::default()).unwrap();
+        let compiled = lightc_tests::compile(&scene, &Options::default()).unwrap();
         // n = ĥ = (0, 0, 1): lobe 1, so 1^s = 1.
         let head_on = Sample {
             position: [0.0; 3],
@@ -144,7 +146,7 @@ fn schlick_power_is_exact_at_its_ends_and_keeps_zero_to_the_zero() {
             }],
             ..scene
         };
-        let compiled = lightc::compile(&scene, &Options::default()).unwrap();
+        let compiled = lightc_tests::compile(&scene, &Options::default()).unwrap();
         let grazing = Sample {
             position: [0.0; 3],
             normal: [s, 0.0, -s],

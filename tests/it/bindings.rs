@@ -59,7 +59,7 @@ fn scene_of(module: &Module) -> Scene {
 }
 
 fn compile(scene: &Scene) -> Compiled {
-    lightc::compile(scene, &Options::default()).unwrap()
+    lightc_tests::compile(scene, &Options::default()).unwrap()
 }
 
 #[test]

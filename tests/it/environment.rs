@@ -77,7 +77,7 @@ fn ir_cube(environment: &Environment) -> lightc::ir::Texture {
         },
         ..Scene::default()
     };
-    let compiled = lightc::compile(&scene, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(&scene, &Options::default()).expect("compiles");
     let texture = compiled.program().textures[0].clone();
     assert!(texture.is_cube());
     texture
@@ -172,7 +172,7 @@ fn mirrored_scene(rng: &mut Rng) -> Scene {
 
 fn check_against_reference(scene: &Scene, rng: &mut Rng, samples: usize) -> f64 {
     lightc::spec::check(scene).unwrap_or_else(|e| panic!("{e}\n{scene:#?}"));
-    let compiled = lightc::compile(scene, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(scene, &Options::default()).expect("compiles");
     let uniforms = compiled.default_uniforms();
     let mut worst: f64 = 0.0;
     for _ in 0..samples {
@@ -229,7 +229,7 @@ fn the_reflection_picks_the_mirrored_face() {
         },
         ..Scene::default()
     };
-    let compiled = lightc::compile(&scene, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(&scene, &Options::default()).expect("compiles");
     let uniforms = compiled.default_uniforms();
     let at = |normal: [f64; 3]| {
         compiled.eval_at(
@@ -257,13 +257,13 @@ fn no_environment_costs_nothing() {
     let mut with_reflectivity = plain.clone();
     // A reflectivity without a map changes nothing.
     with_reflectivity.textures.reflectivity = [0.25, 0.5, 0.75, 1.0];
-    let a = lightc::compile(&plain, &Options::default()).expect("compiles");
-    let b = lightc::compile(&with_reflectivity, &Options::default()).expect("compiles");
+    let a = lightc_tests::compile(&plain, &Options::default()).expect("compiles");
+    let b = lightc_tests::compile(&with_reflectivity, &Options::default()).expect("compiles");
     assert_eq!(a.wgsl().unwrap(), b.wgsl().unwrap());
     assert_eq!(a.spirv().unwrap(), b.spirv().unwrap());
     assert!(!a.wgsl().unwrap().contains("texture_cube"));
     let mirrored =
-        lightc::compile(&spec("environment.ron"), &Options::default()).expect("compiles");
+        lightc_tests::compile(&spec("environment.ron"), &Options::default()).expect("compiles");
     let wgsl = mirrored.wgsl().unwrap();
     assert!(wgsl.contains("texture_cube<f32>"), "{wgsl}");
     assert_eq!(wgsl.matches("textureSampleLevel").count(), 1);
@@ -281,8 +281,8 @@ fn swapped_faces_fail_the_check() {
         panic!("environment.ron has a cube map");
     };
     faces.swap(0, 1);
-    let compiled = lightc::compile(&scene, &Options::default()).expect("compiles");
-    let compiled_off = lightc::compile(&off, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(&scene, &Options::default()).expect("compiles");
+    let compiled_off = lightc_tests::compile(&off, &Options::default()).expect("compiles");
     let samples = gpu::samples(&scene, 64);
     let uniforms: Vec<Uniforms<f64>> = vec![compiled.default_uniforms()];
     let plan = Plan::new(

@@ -170,7 +170,7 @@ fn no_fog_costs_nothing() {
         ..scene(Fog::default())
     };
     let wgsl = |s: &Scene| {
-        lightc::compile(s, &lightc::Options::default())
+        lightc_tests::compile(s, &lightc::Options::default())
             .unwrap()
             .wgsl()
             .unwrap()

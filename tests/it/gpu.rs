@@ -204,7 +204,8 @@ fn two_hundred_random_scenes_on_every_target() {
     for k in 0..200 {
         let scene = random::scene(&mut rng);
         coverage.add(&scene);
-        let compiled = lightc::compile(&scene, &Options::default()).expect("random scenes compile");
+        let compiled =
+            lightc_tests::compile(&scene, &Options::default()).expect("random scenes compile");
         let samples: Vec<Sample> = (0..18)
             .map(|_| {
                 let (position, normal) = random::sample(&mut rng);
@@ -475,7 +476,7 @@ fn every_numerical_guard_holds_on_every_target() {
                 ..case.scene.clone()
             };
             let compiled =
-                lightc::compile(&scene, &Options::default()).expect("guard scenes compile");
+                lightc_tests::compile(&scene, &Options::default()).expect("guard scenes compile");
             let uniforms: Vec<Uniforms<f64>> = vec![compiled.default_uniforms()];
             let plan = Plan::new(
                 &compiled,
@@ -532,8 +533,8 @@ fn a_broken_colour_fails_the_check() {
     let scene = lightc::spec::load(&path).expect("gl_defaults loads");
     let mut off = scene.clone();
     off.front.diffuse[0] += 1e-4;
-    let compiled = lightc::compile(&scene, &Options::default()).expect("compiles");
-    let compiled_off = lightc::compile(&off, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(&scene, &Options::default()).expect("compiles");
+    let compiled_off = lightc_tests::compile(&off, &Options::default()).expect("compiles");
     let samples = gpu::samples(&scene, 32);
     let uniforms = vec![compiled.default_uniforms()];
     // Plan with one scene's expectations, render the other's shaders.
@@ -613,7 +614,7 @@ fn dynamic_light_uniforms_take_several_values() {
         scenes.push(scene);
     }
     for (k, scene) in scenes.iter().enumerate() {
-        let compiled = lightc::compile(scene, &Options::default()).unwrap();
+        let compiled = lightc_tests::compile(scene, &Options::default()).unwrap();
         assert!(!compiled.params().is_empty());
         let samples: Vec<Sample> = (0..24)
             .map(|_| {

@@ -26,7 +26,8 @@ pub(crate) fn check(name: &str, mut scene: Scene, sample: Sample, expected: [f64
     for shading in [Shading::PerVertex, Shading::PerFragment] {
         scene.shading = shading;
         // Per-fragment renormalises; the guard cases all use unit normals.
-        let compiled = lightc::compile(&scene, &lightc::Options::default()).expect("compiles");
+        let compiled =
+            lightc_tests::compile(&scene, &lightc::Options::default()).expect("compiles");
         let reference =
             lightc::reference::shade(&scene, sample.position, sample.normal, Face::Front);
         for (who, got, tolerance) in [
@@ -359,7 +360,7 @@ fn eye_at_the_vertex_with_local_viewer() {
 #[test]
 fn back_face_of_one_sided_scene_is_front_colour() {
     let s = Scene::default();
-    let compiled = lightc::compile(&s, &lightc::Options::default()).unwrap();
+    let compiled = lightc_tests::compile(&s, &lightc::Options::default()).unwrap();
     let sample = Sample {
         position: [0.0; 3],
         normal: [0.0, 0.0, 1.0],

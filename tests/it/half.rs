@@ -83,7 +83,7 @@ fn every_f16_node_holds_an_f16_value_in_the_f32_run() {
     let mut rng = Rng::new(0x4a1f);
     let mut checked = 0;
     for scene in specs() {
-        let compiled = lightc::compile(&half(&scene), &Options::default()).unwrap();
+        let compiled = lightc_tests::compile(&half(&scene), &Options::default()).unwrap();
         let program = compiled.program();
         let halves: Vec<usize> = (0..program.nodes.len())
             .filter(|&i| program.nodes[i].ty.is_half())
@@ -157,7 +157,7 @@ fn the_interpreter_lies_in_its_own_f16_bound() {
     let mut scenes = specs();
     scenes.extend((0..100).map(|_| random::scene(&mut rng)));
     for scene in scenes {
-        let compiled = lightc::compile(&half(&scene), &Options::default()).unwrap();
+        let compiled = lightc_tests::compile(&half(&scene), &Options::default()).unwrap();
         for _ in 0..8 {
             let (position, normal) = random::sample(&mut rng);
             for front_facing in [true, false] {
@@ -188,7 +188,7 @@ fn the_interpreter_lies_in_its_own_f16_bound() {
 fn measure(scenes: &[Scene], rng: &mut Rng, samples: usize) -> (f64, f64, usize) {
     let (mut max, mut sum, mut count) = (0.0f64, 0.0, 0);
     for scene in scenes {
-        let compiled = lightc::compile(&half(scene), &Options::default()).unwrap();
+        let compiled = lightc_tests::compile(&half(scene), &Options::default()).unwrap();
         for _ in 0..samples {
             let (position, normal) = random::sample(rng);
             let len = normal.iter().map(|c| c * c).sum::<f64>().sqrt();
@@ -266,7 +266,7 @@ fn half_is_finite_on_every_spec_and_random_scene() {
     let mut scenes = specs();
     scenes.extend((0..300).map(|_| random::scene(&mut rng)));
     for scene in scenes {
-        let compiled = lightc::compile(&half(&scene), &Options::default()).unwrap();
+        let compiled = lightc_tests::compile(&half(&scene), &Options::default()).unwrap();
         for _ in 0..8 {
             let (position, normal) = random::sample(&mut rng);
             let sample = Sample { position, normal };
@@ -291,7 +291,7 @@ fn exact_and_fast_programs_have_no_f16() {
                 accuracy,
                 ..scene.clone()
             };
-            let compiled = lightc::compile(&scene, &Options::default()).unwrap();
+            let compiled = lightc_tests::compile(&scene, &Options::default()).unwrap();
             assert!(!compiled.lowered().half);
             assert!(compiled.program().nodes.iter().all(|n| !n.ty.is_half()));
             assert!(!compiled.wgsl().unwrap().contains("f16"));
@@ -303,7 +303,7 @@ fn exact_and_fast_programs_have_no_f16() {
 fn half_compiles_to_wgsl_and_spirv_and_refuses_glsl() {
     let scene = lightc::spec::load(&lightc_tests::workspace_root().join("specs/half.ron")).unwrap();
     assert_eq!(scene.accuracy, Accuracy::Half);
-    let compiled = lightc::compile(&scene, &Options::default()).unwrap();
+    let compiled = lightc_tests::compile(&scene, &Options::default()).unwrap();
     let wgsl = compiled.wgsl().unwrap();
     assert!(wgsl.starts_with("enable f16;"), "{wgsl}");
     let asm = compiled.spirv_asm().unwrap();
@@ -349,7 +349,7 @@ fn issue10_case4_half_refuses_glsl_even_when_nothing_is_f16() {
         "Scene(accuracy: Half, front: (diffuse: (0, 0, 0, 1)), lights: [(specular: (0, 0, 0, 1))])",
     ] {
         let scene = lightc::spec::parse(text.as_bytes(), "inline.ron").unwrap();
-        let compiled = lightc::compile(&scene, &Options::default()).unwrap();
+        let compiled = lightc_tests::compile(&scene, &Options::default()).unwrap();
         assert!(!compiled.lowered().half, "{text}: folds to no f16");
         for version in [
             GlslVersion::Desktop(330),

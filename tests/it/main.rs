@@ -6,6 +6,7 @@ mod bindings;
 mod brdf;
 mod environment;
 mod fog;
+mod fuzz;
 mod golden;
 mod gpu;
 mod guards;

@@ -28,7 +28,7 @@ fn spec(name: &str) -> Scene {
 fn render(scene: &Scene, size: u32) -> Option<Image> {
     let devices = crate::gpu::devices()?;
     let gpu = devices.get(Backend::Vulkan).expect("devices() opened it");
-    let compiled = lightc::compile(scene, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(scene, &Options::default()).expect("compiles");
     let options = PreviewOptions {
         size,
         target: Target::Wgsl,

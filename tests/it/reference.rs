@@ -48,7 +48,7 @@ fn check_scene(
     samples: usize,
     failures: &mut Vec<Failure>,
 ) {
-    let compiled = lightc::compile(scene, &lightc::Options::default())
+    let compiled = lightc_tests::compile(scene, &lightc::Options::default())
         .unwrap_or_else(|e| panic!("{origin}: does not compile: {e}\n{scene:#?}"));
     for _ in 0..samples {
         let (position, normal) = random::sample(rng);

@@ -24,8 +24,8 @@ fn parse(text: &str) -> Scene {
 fn worst_difference(a: &Scene, b: &Scene) -> f64 {
     let options = lightc::Options::default();
     let (ca, cb) = (
-        lightc::compile(a, &options).unwrap(),
-        lightc::compile(b, &options).unwrap(),
+        lightc_tests::compile(a, &options).unwrap(),
+        lightc_tests::compile(b, &options).unwrap(),
     );
     let mut rng = Rng::new(0x5_4a9e);
     let mut worst: f64 = 0.0;
@@ -82,7 +82,7 @@ fn a_one_sample_shape_is_its_point_light() {
         );
         // The same program, so the same shader, byte for byte.
         let wgsl = |s: &Scene| {
-            lightc::compile(s, &lightc::Options::default())
+            lightc_tests::compile(s, &lightc::Options::default())
                 .unwrap()
                 .wgsl()
                 .unwrap()

@@ -18,7 +18,7 @@ fn compile(scene: &Scene, specialize: Specialize) -> lightc::Compiled {
         specialize,
         ..Options::default()
     };
-    lightc::compile(scene, &options).unwrap_or_else(|e| panic!("{e}\n{scene:#?}"))
+    lightc_tests::compile(scene, &options).unwrap_or_else(|e| panic!("{e}\n{scene:#?}"))
 }
 
 fn close(a: [f64; 4], b: [f64; 4]) -> bool {

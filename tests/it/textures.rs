@@ -70,7 +70,7 @@ fn textured_scene(rng: &mut Rng) -> Scene {
 
 fn check_against_reference(scene: &Scene, rng: &mut Rng, samples: usize) -> f64 {
     lightc::spec::check(scene).unwrap_or_else(|e| panic!("{e}\n{scene:#?}"));
-    let compiled = lightc::compile(scene, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(scene, &Options::default()).expect("compiles");
     let uniforms = compiled.default_uniforms();
     let mut worst: f64 = 0.0;
     for _ in 0..samples {
@@ -138,7 +138,7 @@ fn bump_lit(texels: Vec<[f64; 4]>, size: [u32; 2], light: [f64; 4], w: f64) -> f
     };
     scene.front.diffuse = [1.0; 4];
     lightc::spec::check(&scene).expect("valid");
-    let compiled = lightc::compile(&scene, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(&scene, &Options::default()).expect("compiles");
     compiled.eval_at(
         &Sample {
             position: [0.0; 3],
@@ -194,8 +194,8 @@ fn a_flat_normal_map_changes_nothing() {
         },
         ..base.clone()
     };
-    let plain = lightc::compile(&base, &Options::default()).expect("compiles");
-    let compiled = lightc::compile(&mapped, &Options::default()).expect("compiles");
+    let plain = lightc_tests::compile(&base, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(&mapped, &Options::default()).expect("compiles");
     let uniforms = plain.default_uniforms();
     let mut rng = Rng::new(0x7e47_0003);
     for _ in 0..200 {
@@ -243,7 +243,7 @@ fn a_tilted_normal_map_tilts_the_normal_towards_the_tangent() {
         scene
     };
     let shade = |scene: &Scene, w: f64| {
-        let compiled = lightc::compile(scene, &Options::default()).expect("compiles");
+        let compiled = lightc_tests::compile(scene, &Options::default()).expect("compiles");
         compiled.eval_at(
             &Sample {
                 position: [0.0; 3],
@@ -282,7 +282,7 @@ fn texel_probe(texture: Texture) -> lightc::Compiled {
     scene.front.ambient = [1.0; 4];
     scene.front.diffuse = [1.0; 4];
     lightc::spec::check(&scene).expect("valid");
-    lightc::compile(&scene, &Options::default()).expect("compiles")
+    lightc_tests::compile(&scene, &Options::default()).expect("compiles")
 }
 
 #[test]
@@ -360,8 +360,8 @@ fn no_maps_cost_nothing() {
     let empty =
         lightc::spec::parse(b"Scene(shading: PerFragment, textures: ())", "b.ron").expect("parses");
     assert_eq!(plain, empty);
-    let a = lightc::compile(&plain, &Options::default()).expect("compiles");
-    let b = lightc::compile(&empty, &Options::default()).expect("compiles");
+    let a = lightc_tests::compile(&plain, &Options::default()).expect("compiles");
+    let b = lightc_tests::compile(&empty, &Options::default()).expect("compiles");
     assert_eq!(a.wgsl().unwrap(), b.wgsl().unwrap());
     assert_eq!(a.spirv().unwrap(), b.spirv().unwrap());
     assert!(!a.wgsl().unwrap().contains("texcoord"));
@@ -369,7 +369,7 @@ fn no_maps_cost_nothing() {
     // with a specular map samples nothing.
     let mut scene = spec("textured.ron");
     scene.front.specular = [0.0, 0.0, 0.0, 1.0];
-    let compiled = lightc::compile(&scene, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(&scene, &Options::default()).expect("compiles");
     assert_eq!(
         compiled
             .wgsl()
@@ -391,8 +391,8 @@ fn a_wrong_texel_fails_the_check() {
         panic!("textured.ron's diffuse map is a checker");
     };
     a[0] -= 1e-3;
-    let compiled = lightc::compile(&scene, &Options::default()).expect("compiles");
-    let compiled_off = lightc::compile(&off, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(&scene, &Options::default()).expect("compiles");
+    let compiled_off = lightc_tests::compile(&off, &Options::default()).expect("compiles");
     let samples = gpu::samples(&scene, 64);
     let uniforms: Vec<Uniforms<f64>> = vec![compiled.default_uniforms()];
     let plan = Plan::new(

@@ -106,7 +106,7 @@ fn trade_error_sees_a_wrong_colour() {
     let mesh = trade::sphere(32);
     let reference = trade::reference_image(&scene, gpu, &mesh, 96).expect("renders");
     let error = |s: &Scene| {
-        let compiled = lightc::compile(s, &Options::default()).expect("compiles");
+        let compiled = lightc_tests::compile(s, &Options::default()).expect("compiles");
         trade::sphere_error(&compiled, gpu, &mesh, &reference, 96, 32).expect("renders")
     };
     let right = error(&scene);

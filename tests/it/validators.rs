@@ -63,7 +63,7 @@ fn all_variants() -> Vec<(String, Compiled)> {
                     ..Options::default()
                 };
                 let name = format!("{stem}-{shading:?}-{variant}");
-                out.push((name, lightc::compile(scene, &options).unwrap()));
+                out.push((name, lightc_tests::compile(scene, &options).unwrap()));
             }
         }
     }
@@ -195,4 +195,101 @@ fn glsl_passes_glslang() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
     eprintln!("glslangValidator accepted {checked} shaders");
+}
+
+/// Issue 10, case 3: one definition of a finite constant. `3.4028235e38`
+/// (the shortest decimal for `f32::MAX`, a little above it in f64) is an
+/// f32 constant for the verifier as for `ir::fits`; the next decimal up is
+/// not, and the folder refuses to make it.
+#[test]
+fn issue10_case3_the_verifier_and_the_folder_share_one_definition() {
+    use lightc::ir::{Binary, Const, Expr, fits};
+    assert!(fits(3.402_823_5e38, false));
+    assert!(!fits(3.402_823_6e38, false));
+    assert!(fits(65519.0, true) && !fits(65520.0, true));
+    assert!(!fits(f64::NAN, false) && !fits(f64::INFINITY, true));
+    let program = |x: f64| {
+        let mut b = lightc::opt::Builder::new(false);
+        let c = b.push(Expr::Const(Const::vector([x, 0.0, 0.0, 1.0], 4)));
+        b.finish(c, c, Vec::new())
+    };
+    assert!(program(3.402_823_5e38).verify().is_ok());
+    assert!(program(3.402_823_6e38).verify().is_err());
+    // A fold that overflows is not made: the product stays an operation.
+    let mut b = lightc::opt::Builder::new(true);
+    let big = b.scalar(3e38);
+    let two = b.scalar(2.0);
+    let product = b.binary(Binary::Mul, big, two);
+    assert!(b.as_const(product).is_none());
+    let small = b.scalar(1.5e38);
+    let product = b.binary(Binary::Mul, small, two);
+    assert_eq!(b.as_const(product), Some(Const::scalar(3e38)));
+}
+
+/// Issue 10, case 2: specs at the edges of the value range compile on every
+/// target, specialised and everything-on, and what they emit reads back.
+#[test]
+fn issue10_case2_the_edges_of_the_value_range_compile_on_every_target() {
+    let most = lightc::spec::MAX_MAGNITUDE;
+    let specs = [
+        // Colours at ±2^10, products of them folded.
+        "Scene(scene_ambient: (1024, -1024, 1024, 1), front: (ambient: (1024, 1024, -1024, 1), emission: (1024, 0, 0, 1), diffuse: (-1024, 1024, 1024, 1)), lights: [(diffuse: (1024, 1024, 1024, 1), ambient: (-1024, 0, 0, 1))])".to_owned(),
+        // A light's point at 2^126, and one 10^30 away along a tiny w.
+        format!("Scene(lights: [(position: ({most:e}, 0, -{most:e}, 1)), (position: (1, 0, 0, 1e-30), linear_attenuation: 1)])"),
+        // Attenuation and fog at 2^126.
+        format!("Scene(shading: PerFragment, lights: [(position: (0, 1, 2, 1), constant_attenuation: {most:e}, quadratic_attenuation: {most:e})], fog: (mode: Exp, density: {most:e}))"),
+        format!("Scene(fog: (mode: Linear, start: -{most:e}, end: 0))"),
+        format!("Scene(fog: (mode: Exp2, density: {most:e}))"),
+        // The smallest attenuation, the largest shininess, a spot at 0°.
+        "Scene(front: (specular: (1024, 1024, 1024, 1), shininess: 128), lights: [(position: (0, 0, 1, 1), constant_attenuation: 0, spot_cutoff: 0, spot_exponent: 128, spot_direction: (1e-45, 0, -1e-45))])".to_owned(),
+        // An area light at the far edge, and a bump scale of 2^126.
+        format!("Scene(lights: [(position: (8e37, 0, 0, 1), shape: Area(u: (1e36, 0, 0), v: (0, 1e36, 0), samples: (2, 2)))])"),
+        format!("Scene(shading: PerFragment, textures: (bump: Checker(size: (2, 2), a: (0, 0, 0, 1), b: (1, 1, 1, 1)), bump_scale: {most:e}))"),
+    ];
+    for text in &specs {
+        let scene =
+            lightc::spec::parse(text.as_bytes(), "edge.ron").unwrap_or_else(|e| panic!("{e}"));
+        for accuracy in lightc::Accuracy::ALL {
+            for specialize in [Specialize::Full, Specialize::None] {
+                let scene = lightc::Scene {
+                    accuracy,
+                    ..scene.clone()
+                };
+                let options = Options {
+                    specialize,
+                    ..Options::default()
+                };
+                let compiled = lightc_tests::compile(&scene, &options)
+                    .unwrap_or_else(|e| panic!("{text}: {e}"));
+                let half = compiled.lowered().half;
+                let words = compiled.spirv().unwrap();
+                lightc_tests::fuzz::reread_spirv(&words, half)
+                    .unwrap_or_else(|e| panic!("{text}: {e}"));
+                if accuracy != lightc::Accuracy::Half {
+                    for version in GLSL_VERSIONS {
+                        for stage in Stage::ALL {
+                            compiled.glsl(version, stage).unwrap();
+                        }
+                    }
+                }
+            }
+        }
+        // And the oracle's samples: no NaN, a finite colour.
+        if let Err(finding) = lightc_tests::fuzz::check(text.as_bytes(), false) {
+            panic!("{text}: {}: {}", finding.what, finding.detail);
+        }
+    }
+}
+
+/// The SPIR-V of every spec variant reads back through naga's SPIR-V front
+/// end and passes its validator, as the WGSL does.
+#[test]
+fn spirv_round_trips_through_naga() {
+    for (name, compiled) in all_variants() {
+        for flip_y in [false, true] {
+            let words = lightc::emit::spirv(compiled.lowered(), SpirvOptions { flip_y }).unwrap();
+            lightc_tests::fuzz::reread_spirv(&words, compiled.lowered().half)
+                .unwrap_or_else(|e| panic!("{name}, flip_y {flip_y}: {e}"));
+        }
+    }
 }

@@ -305,15 +305,49 @@ pub fn glsl(lowered: &Lowered, version: GlslVersion, stage: Stage) -> Result<Str
         entry_point: entry_point.into(),
         multiview: None,
     };
-    let mut out = String::new();
-    let mut writer = glsl::Writer::new(
-        &mut out,
-        &lowered.module,
-        &lowered.info,
-        &options,
-        &pipeline,
-        naga::proc::BoundsCheckPolicies::default(),
-    )?;
-    writer.write()?;
-    Ok(out)
+    let write = || -> Result<String, EmitError> {
+        let mut out = String::new();
+        let mut writer = glsl::Writer::new(
+            &mut out,
+            &lowered.module,
+            &lowered.info,
+            &options,
+            &pipeline,
+            naga::proc::BoundsCheckPolicies::default(),
+        )?;
+        writer.write()?;
+        Ok(out)
+    };
+    on_a_deep_stack(write)
+}
+
+/// The stack the GLSL writer runs on: 64 MiB, reserved, not committed.
+///
+/// naga's GLSL writer writes an expression that is used once in place,
+/// recursing into its operands, so its depth grows with the length of the
+/// lighting sum: a scene of 32 lights needs about 3 MB in a debug build,
+/// more than the 2 MiB a spawned thread (a test, a build script's worker)
+/// has. The fuzzing found it (`tests/in/fuzz/glsl_writer_stack_overflow.ron`).
+/// The largest scene (64 point lights) needs well under a tenth of this.
+const GLSL_STACK_BYTES: usize = 64 << 20;
+
+/// Runs `f` on a scoped thread with [`GLSL_STACK_BYTES`] of stack, or on
+/// this thread if no thread can be started.
+fn on_a_deep_stack<T: Send>(f: impl FnOnce() -> T + Send) -> T {
+    let mut f = Some(f);
+    let result = std::thread::scope(|scope| {
+        let spawned = std::thread::Builder::new()
+            .name("lightc-glsl".into())
+            .stack_size(GLSL_STACK_BYTES)
+            .spawn_scoped(scope, || (f.take().expect("run once"))());
+        spawned.ok().map(|handle| {
+            handle
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+        })
+    });
+    match result {
+        Some(value) => value,
+        None => (f.take().expect("not run yet"))(),
+    }
 }

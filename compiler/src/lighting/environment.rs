@@ -91,7 +91,12 @@ fn cube_centre(b: &mut Builder, r: Handle, size: u32) -> Handle {
     let sc = by_face(b, [nz, z, x, x, x, nx]);
     let tc = by_face(b, [ny, ny, z, nz, ny, ny]);
     let st = b.compose(&[sc, tc]);
+    // |ma| is 0 only for r = 0 (a fragment at the eye, where I and so R
+    // are 0): there the floor makes s = t = ½, the centre of the +z face,
+    // where 0 / 0 would be NaN (`tests/in/fuzz/environment_at_the_eye_nan.ron`).
     let m = b.unary(Unary::Abs, ma);
+    let least = b.scalar(f64::from(f32::MIN_POSITIVE));
+    let m = b.binary(Binary::Max, m, least);
     let m = b.splat(m, 2);
     let q = b.binary(Binary::Div, st, m);
     let one = b.push(Expr::Const(Const::vector([1.0, 1.0, 0.0, 0.0], 2)));

@@ -171,12 +171,18 @@ pub(super) fn normalize_with_length(b: &mut Builder, v: Handle, fast: bool) -> (
     }
 }
 
-/// `v · inverseSqrt(max(v·v, 2⁻¹²⁶))` and `|v| = (v·v) · inverseSqrt(…)`.
+/// `v · inverseSqrt(max(v·v, 2⁻¹²⁶))` and `|v| = sqrt(v·v)`.
 ///
 /// Zero for `v = 0` (0 times a finite number), but without the overflow
 /// scaling of [`safe_normalize`]: `v·v` overflows f32 for `|v|` above
 /// about 1.8e19 (the direction then becomes 0) and underflows below about
 /// 1e-19; the `Fast` tier trades those extremes for two operations fewer.
+/// The length is `sqrt(min(v·v, f32::MAX))`, not `(v·v) · inverseSqrt(v·v)`:
+/// past the overflow that product is `∞ · 0`, a NaN distance (and
+/// attenuation) that the fuzzing found
+/// (`tests/in/fuzz/fast_distance_overflow_nan.ron`). Capped, the distance
+/// stays finite (at most 1.8e19), so `k2 · d` is never `0 · ∞` either, and
+/// a light that far gets an attenuation of about 0 through `k1` or `k2`.
 ///
 /// For an `f16` vector the floor is f16's least normal, 2⁻¹⁴: the result
 /// is then shorter than 1 for `|v| < 2⁻⁷` (`docs/accuracy.md`, `Half`).
@@ -191,7 +197,9 @@ pub(super) fn fast_normalize_with_length(b: &mut Builder, v: Handle) -> (Handle,
     let squared_floored = b.max(squared, floor);
     let inverse = b.unary(Unary::InverseSqrt, squared_floored);
     let unit = b.mul(v, inverse);
-    let length = b.mul(squared, inverse);
+    let most = b.scalar_like(f64::from(f32::MAX), v);
+    let capped = b.binary(Binary::Min, squared, most);
+    let length = b.unary(Unary::Sqrt, capped);
     (unit, length)
 }
 
