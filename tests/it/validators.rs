@@ -243,7 +243,7 @@ fn issue10_case2_the_edges_of_the_value_range_compile_on_every_target() {
         // The smallest attenuation, the largest shininess, a spot at 0°.
         "Scene(front: (specular: (1024, 1024, 1024, 1), shininess: 128), lights: [(position: (0, 0, 1, 1), constant_attenuation: 0, spot_cutoff: 0, spot_exponent: 128, spot_direction: (1e-45, 0, -1e-45))])".to_owned(),
         // An area light at the far edge, and a bump scale of 2^126.
-        format!("Scene(lights: [(position: (8e37, 0, 0, 1), shape: Area(u: (1e36, 0, 0), v: (0, 1e36, 0), samples: (2, 2)))])"),
+        "Scene(lights: [(position: (8e37, 0, 0, 1), shape: Area(u: (1e36, 0, 0), v: (0, 1e36, 0), samples: (2, 2)))])".to_owned(),
         format!("Scene(shading: PerFragment, textures: (bump: Checker(size: (2, 2), a: (0, 0, 0, 1), b: (1, 1, 1, 1)), bump_scale: {most:e}))"),
     ];
     for text in &specs {

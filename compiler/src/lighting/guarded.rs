@@ -156,7 +156,7 @@ fn schlick_pow(b: &mut Builder, x: Handle, s: Term) -> Handle {
 /// `v / |v|`, or 0 for `v = 0`, by the tier's method.
 pub(super) fn normalize(b: &mut Builder, v: Handle, fast: bool) -> Handle {
     if fast {
-        fast_normalize_with_length(b, v).0
+        fast_normalize(b, v)
     } else {
         safe_normalize(b, v)
     }
@@ -187,6 +187,16 @@ pub(super) fn normalize_with_length(b: &mut Builder, v: Handle, fast: bool) -> (
 /// For an `f16` vector the floor is f16's least normal, 2⁻¹⁴: the result
 /// is then shorter than 1 for `|v| < 2⁻⁷` (`docs/accuracy.md`, `Half`).
 pub(super) fn fast_normalize_with_length(b: &mut Builder, v: Handle) -> (Handle, Handle) {
+    let unit = fast_normalize(b, v);
+    let squared = b.dot(v, v);
+    let most = b.scalar_like(f64::from(f32::MAX), v);
+    let capped = b.binary(Binary::Min, squared, most);
+    let length = b.unary(Unary::Sqrt, capped);
+    (unit, length)
+}
+
+/// The unit vector of [`fast_normalize_with_length`] alone.
+pub(super) fn fast_normalize(b: &mut Builder, v: Handle) -> Handle {
     let squared = b.dot(v, v);
     let least = if b.ty(v).is_half() {
         F16_MIN_NORMAL
@@ -196,11 +206,7 @@ pub(super) fn fast_normalize_with_length(b: &mut Builder, v: Handle) -> (Handle,
     let floor = b.scalar_like(least, v);
     let squared_floored = b.max(squared, floor);
     let inverse = b.unary(Unary::InverseSqrt, squared_floored);
-    let unit = b.mul(v, inverse);
-    let most = b.scalar_like(f64::from(f32::MAX), v);
-    let capped = b.binary(Binary::Min, squared, most);
-    let length = b.unary(Unary::Sqrt, capped);
-    (unit, length)
+    b.mul(v, inverse)
 }
 
 /// `v / |v|`, or 0 for `v = 0`, computed without overflow or underflow.

@@ -2,8 +2,7 @@
 //! spot factor, and the per-light terms `shade` sums.
 
 use super::guarded::{
-    convert_term, fast_normalize_with_length, normalization, normalize, normalize_with_length,
-    power,
+    convert_term, fast_normalize, normalization, normalize, normalize_with_length, power,
 };
 use super::{Lighting, MaterialTerms, Term};
 use crate::ir::{Binary, Handle, Scalar, Unary};
@@ -198,7 +197,7 @@ impl Lighting<'_> {
                 // |h| ≈ 1e-19, where it differs, h's direction is
                 // rounding noise of VP and E anyway.
                 let h = b.add(vp, at.to_eye);
-                let (h, _) = fast_normalize_with_length(b, h);
+                let h = fast_normalize(b, h);
                 b.dot(n, h)
             }
             Model::Phong => {

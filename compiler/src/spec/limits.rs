@@ -175,9 +175,7 @@ mod tests {
     #[test]
     fn size() {
         assert!(check_size(Some(MAX_SPEC_BYTES), "f").is_ok());
-        let err = check_size(Some(MAX_SPEC_BYTES + 1), "f")
-            .err()
-            .expect("too large");
+        let err = check_size(Some(MAX_SPEC_BYTES + 1), "f").expect_err("too large");
         assert_eq!(err.kind(), Kind::TooLarge);
         assert!(check_size(None, "f").is_err());
     }
