@@ -176,10 +176,13 @@ fn main() -> std::process::ExitCode {
                                 .push((format!("{}: {}", finding.what, finding.detail), bytes));
                         }
                     }
-                    if thread == 0 && n % 50_000 == 0 && n > 0 {
+                    if n % 10_000 == 0 && n > 0 {
                         eprintln!(
-                            "{} inputs, {:.0} s",
-                            next.load(Ordering::Relaxed),
+                            "{} {} inputs ({} accepted), {} findings so far, {:.0} s",
+                            n,
+                            if generated { "generated" } else { "mutated" },
+                            accepted_so_far.load(Ordering::Relaxed),
+                            counts.findings.load(Ordering::Relaxed),
                             started.elapsed().as_secs_f64()
                         );
                     }

@@ -353,9 +353,12 @@ fn a_bad_spec_fails_with_the_clis_message_and_writes_nothing() {
     assert!(expected.contains("^^^^"), "{expected}");
     assert!(matches!(error, BuildError::Spec(_)));
     assert_eq!(error.to_string(), expected);
-    // A build script that returns the error from main, or unwraps it,
-    // prints its Debug: the same message.
-    assert_eq!(format!("{error:?}"), expected);
+    // A build script that returns the error from main prints `Error: ` and
+    // its Debug: the same message with one prefix (issue 10, case 7: it
+    // was `Error: error:`).
+    let debug = format!("{error:?}");
+    assert_eq!(Some(debug.as_str()), expected.strip_prefix("error: "));
+    assert_eq!(format!("Error: {debug}").matches("rror: ").count(), 1);
     assert_eq!(files(&dir), Vec::<PathBuf>::new(), "nothing is written");
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -488,5 +491,30 @@ fn module_names_are_file_names_and_unique() {
         let error = Builder::new().spec(&spec).generate().unwrap_err();
         assert!(matches!(error, BuildError::NoOutDir), "{error}");
     }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Issue 10, case 7: a build script that asks for GLSL of a `Half` spec gets
+/// the user's error with one prefix, not an internal compiler error.
+#[test]
+fn issue10_case7_half_glsl_in_a_build_script_is_the_users_error() {
+    let dir = scratch("half-glsl");
+    let error = Builder::new()
+        .spec(lightc_tests::workspace_root().join("specs/half.ron"))
+        .targets(&[lightc::build::Target::Glsl(lightc::GlslVersion::Desktop(
+            330,
+        ))])
+        .out_dir(dir.join("out"))
+        .cargo_directives(false)
+        .generate()
+        .unwrap_err();
+    let message = error.to_string();
+    assert!(
+        message
+            .starts_with("error: in `half`: the `Half` accuracy tier cannot be compiled to GLSL"),
+        "{message}"
+    );
+    assert!(!message.contains("internal"), "{message}");
+    assert_eq!(format!("Error: {error:?}").matches("rror: ").count(), 1);
     let _ = std::fs::remove_dir_all(&dir);
 }
