@@ -4,7 +4,7 @@
 //! ```text
 //! cargo run --release --manifest-path fuzz/Cargo.toml --no-default-features \
 //!     --bin lightc-fuzz -- [--inputs N] [--seed S] [--threads T] \
-//!     [--external-every K] [--findings DIR]
+//!     [--external-every K] [--findings DIR] [--seconds S]
 //! ```
 //!
 //! It lives in `fuzz/` with the `cargo fuzz` target, and like it includes
@@ -17,7 +17,9 @@
 //! every K-th accepted spec of each half (default K = 200, 0 for none),
 //! because one run of each tool costs milliseconds per shader. Each finding is
 //! written to `--findings` (default `target/fuzz-findings`) as
-//! `WHAT-N.ron`, ready to become a regression fixture in `tests/in/`.
+//! `WHAT-N.ron` as soon as it is made, ready to become a regression fixture
+//! in `tests/in/`. `--seconds` stops drawing new inputs after that much wall
+//! time, so that a sweep with a time budget still ends with its exact counts.
 //! Exits 1 when anything was found.
 
 use std::path::{Path, PathBuf};
@@ -64,6 +66,7 @@ struct Args {
     threads: usize,
     external_every: usize,
     findings: PathBuf,
+    seconds: Option<f64>,
 }
 
 fn args() -> Result<Args, String> {
@@ -73,6 +76,7 @@ fn args() -> Result<Args, String> {
         threads: std::thread::available_parallelism().map_or(1, usize::from),
         external_every: 200,
         findings: workspace_root().join("target/fuzz-findings"),
+        seconds: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -89,6 +93,9 @@ fn args() -> Result<Args, String> {
                     .map_err(|e| format!("--external-every: {e}"))?;
             }
             "--findings" => args.findings = PathBuf::from(value()?),
+            "--seconds" => {
+                args.seconds = Some(value()?.parse().map_err(|e| format!("--seconds: {e}"))?);
+            }
             other => return Err(format!("unknown flag `{other}`")),
         }
     }
@@ -128,6 +135,12 @@ fn main() -> std::process::ExitCode {
                 (&args, &seeds, &counts, &found, &next, &scratch);
             scope.spawn(move || {
                 loop {
+                    if args
+                        .seconds
+                        .is_some_and(|s| started.elapsed().as_secs_f64() >= s)
+                    {
+                        break;
+                    }
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     if i >= args.inputs {
                         break;
@@ -159,22 +172,24 @@ fn main() -> std::process::ExitCode {
                             if keep && k % args.external_every == 0 {
                                 let dir = scratch.join(format!("t{thread}"));
                                 if let Err(e) = external(&dir, &shaders, counts) {
-                                    counts.findings.fetch_add(1, Ordering::Relaxed);
-                                    found
-                                        .lock()
-                                        .unwrap()
-                                        .push((format!("external: {e}"), bytes));
+                                    record(
+                                        found,
+                                        &args.findings,
+                                        counts,
+                                        format!("external: {e}"),
+                                        bytes,
+                                    );
                                 }
                             }
                         }
                         Ok((Outcome::Rejected(_), _)) => {}
-                        Err(finding) => {
-                            counts.findings.fetch_add(1, Ordering::Relaxed);
-                            found
-                                .lock()
-                                .unwrap()
-                                .push((format!("{}: {}", finding.what, finding.detail), bytes));
-                        }
+                        Err(finding) => record(
+                            found,
+                            &args.findings,
+                            counts,
+                            format!("{}: {}", finding.what, finding.detail),
+                            bytes,
+                        ),
                     }
                     if n % 10_000 == 0 && n > 0 {
                         eprintln!(
@@ -192,19 +207,6 @@ fn main() -> std::process::ExitCode {
     });
     let seconds = started.elapsed().as_secs_f64();
     let found = found.into_inner().unwrap();
-    let _ = std::fs::create_dir_all(&args.findings);
-    for (k, (what, bytes)) in found.iter().enumerate() {
-        let name = what
-            .split(':')
-            .next()
-            .unwrap_or("finding")
-            .replace(' ', "_");
-        let _ = std::fs::write(args.findings.join(format!("{name}-{k}.ron")), bytes);
-        eprintln!(
-            "FINDING {k}: {}",
-            what.chars().take(2000).collect::<String>()
-        );
-    }
     let load = |a: &AtomicUsize| a.load(Ordering::Relaxed);
     println!(
         "lightc-fuzz: seed {:#x}, {} inputs in {seconds:.0} s on {} threads",
@@ -225,13 +227,61 @@ fn main() -> std::process::ExitCode {
         load(&counts.glslang),
         args.external_every
     );
-    println!("findings: {}", found.len());
+    // Every kind of finding the oracle names, counted, zeros included.
+    let kinds = [
+        "panic",
+        "internal_error",
+        "wgsl_reread",
+        "spirv_reread",
+        "glsl_emit",
+        "external",
+        "nan",
+        "non_finite",
+        "unlocated",
+        "long_message",
+        "error_prefix",
+    ];
+    let by_kind: Vec<String> = kinds
+        .iter()
+        .map(|kind| {
+            let n = found
+                .iter()
+                .filter(|(what, _)| what.split(':').next() == Some(kind))
+                .count();
+            format!("{kind} {n}")
+        })
+        .collect();
+    println!("findings: {} ({})", found.len(), by_kind.join(", "));
     let _ = std::fs::remove_dir_all(&scratch);
     if found.is_empty() {
         std::process::ExitCode::SUCCESS
     } else {
         std::process::ExitCode::from(1)
     }
+}
+
+/// Keeps one finding: written to `dir` as `WHAT-K.ron` and reported at once,
+/// so that a sweep cut short loses nothing it found.
+fn record(
+    found: &Mutex<Vec<(String, Vec<u8>)>>,
+    dir: &Path,
+    counts: &Counts,
+    what: String,
+    bytes: Vec<u8>,
+) {
+    let k = counts.findings.fetch_add(1, Ordering::Relaxed);
+    let name = what
+        .split(':')
+        .next()
+        .unwrap_or("finding")
+        .replace(' ', "_");
+    let _ = std::fs::create_dir_all(dir);
+    let _ = std::fs::write(dir.join(format!("{name}-{k}.ron")), &bytes);
+    eprintln!(
+        "FINDING {k}: {}",
+        what.chars().take(2000).collect::<String>()
+    );
+    found.lock().unwrap().push((what, bytes));
 }
 
 /// `spirv-val` on the SPIR-V, `glslangValidator` on each GLSL stage.
