@@ -208,7 +208,7 @@ fn half_tier_has_no_glsl() {
 /// Issue 10, case 4: a `Half` scene with nothing left in f16 after folding
 /// refuses GLSL as every `Half` scene does.
 #[test]
-fn issue10_case4_half_without_lights_has_no_glsl() {
+fn issue_10_case_4_half_without_lights_has_no_glsl() {
     let out = lightc_with_stdin(
         &["compile", "-", "--target", "glsl", "--stage", "vertex"],
         b"Scene(accuracy: Half, lights: [])",

@@ -494,10 +494,10 @@ fn module_names_are_file_names_and_unique() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// Issue 10, case 7: a build script that asks for GLSL of a `Half` spec gets
+/// Issue 10, case 4 (and 7): a build script that asks for GLSL of a `Half` spec gets
 /// the user's error with one prefix, not an internal compiler error.
 #[test]
-fn issue10_case7_half_glsl_in_a_build_script_is_the_users_error() {
+fn issue_10_case_4_half_glsl_in_a_build_script_is_the_users_error() {
     let dir = scratch("half-glsl");
     let error = Builder::new()
         .spec(lightc_tests::workspace_root().join("specs/half.ron"))

@@ -342,7 +342,7 @@ fn half_is_an_ordinary_tier() {
 /// program with no f16 node, and still refuses GLSL: the refusal follows
 /// the tier the spec asks for, not what the scene happens to fold to.
 #[test]
-fn issue10_case4_half_refuses_glsl_even_when_nothing_is_f16() {
+fn issue_10_case_4_half_refuses_glsl_even_when_nothing_is_f16() {
     for text in [
         "Scene(accuracy: Half, lights: [])",
         "Scene(accuracy: Half, lights: [], shading: PerFragment)",

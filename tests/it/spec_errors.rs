@@ -903,12 +903,34 @@ fn never_panics() {
     }
 }
 
-/// Issue 10, cases 5 and 6: each input bomb is refused by its own limit,
-/// with a short message. (Time and memory are measured, not asserted:
-/// `docs/spec-format.md`, "Limits", has the table.)
-#[test]
-fn issue10_case5_and_6_bombs_are_refused_by_their_limits() {
+/// One bomb: its name, its bytes and the kind of error it must get.
+type Bomb = (&'static str, Vec<u8>, Kind);
+
+/// The nesting bombs of issue 10, case 5: `(`, `[` and struct fields
+/// 10⁵ deep, unclosed.
+fn nesting_bombs() -> Vec<Bomb> {
     let n = 100_000;
+    vec![
+        ("( x 10^5", "(".repeat(n).into_bytes(), Kind::TooDeep),
+        ("[ x 10^5", "[".repeat(n).into_bytes(), Kind::TooDeep),
+        (
+            "fields x 10^5",
+            format!("Scene({}", "front: (".repeat(n)).into_bytes(),
+            Kind::TooDeep,
+        ),
+        (
+            // 12 bytes a level: 5 x 10^4 levels stay under the size limit.
+            "fields and lists x 5 x 10^4",
+            format!("Scene(lights: [{}", "(position: [".repeat(n / 2)).into_bytes(),
+            Kind::TooDeep,
+        ),
+    ]
+}
+
+/// The size bombs of issue 10, case 6 (10⁶ lights on one line, a 50 MB
+/// string, a 50 MB file), and inputs just under the limits, whose errors
+/// the span scanner must locate and quote briefly.
+fn size_bombs() -> Vec<Bomb> {
     let lights = |element: &str, count: usize| {
         let mut text = String::from("Scene(lights: [");
         for _ in 0..count {
@@ -917,14 +939,7 @@ fn issue10_case5_and_6_bombs_are_refused_by_their_limits() {
         text.push_str("])");
         text
     };
-    let bombs: Vec<(&str, Vec<u8>, Kind)> = vec![
-        ("( x 10^5", "(".repeat(n).into_bytes(), Kind::TooDeep),
-        ("[ x 10^5", "[".repeat(n).into_bytes(), Kind::TooDeep),
-        (
-            "fields x 10^5",
-            format!("Scene({}", "front: (".repeat(n)).into_bytes(),
-            Kind::TooDeep,
-        ),
+    vec![
         (
             "10^6 lights on one line",
             lights("(position: (1, 2, 3, 1)), ", 1_000_000).into_bytes(),
@@ -969,7 +984,19 @@ fn issue10_case5_and_6_bombs_are_refused_by_their_limits() {
             .into_bytes(),
             Kind::UnknownField,
         ),
-    ];
+        (
+            "2 x 10^4 lights on one line, under the size limit",
+            lights("(position: (1, 2, 3, 1)), ", 20_000).into_bytes(),
+            Kind::TooManyLights,
+        ),
+    ]
+}
+
+/// Each bomb is refused by its own kind, with a message under 4 KB, one
+/// `error:` prefix and, where it is located, an excerpt of at most
+/// `EXCERPT_CHARS` characters. (Time and memory are measured by
+/// `fuzz/bombs.sh`, not asserted: `docs/spec-format.md`, "Limits".)
+fn refused_briefly(bombs: Vec<Bomb>) {
     for (name, bytes, kind) in bombs {
         let err = spec::parse(&bytes, "bomb.ron").expect_err(name);
         let rendered = err.to_string();
@@ -989,10 +1016,119 @@ fn issue10_case5_and_6_bombs_are_refused_by_their_limits() {
     }
 }
 
+/// Issue 10, case 5: nesting 10⁵ deep took seconds and gigabytes, then
+/// aborted. It is refused at the 33rd level (`MAX_DEPTH`), located there,
+/// by a prescan that keeps nothing per level.
+#[test]
+fn issue_10_case_5_nesting_bombs_are_refused_at_the_depth_limit() {
+    let bombs = nesting_bombs();
+    for (name, bytes, _) in &bombs {
+        let err = spec::parse(bytes, "bomb.ron").expect_err(name);
+        // The 33rd bracket is where the error points.
+        let at = err
+            .column()
+            .unwrap_or_else(|| panic!("{name}: not located: {err}"));
+        let opened = bytes[..at]
+            .iter()
+            .filter(|&&b| b == b'(' || b == b'[')
+            .count();
+        assert_eq!(opened, spec::MAX_DEPTH + 1, "{name}: {err}");
+    }
+    refused_briefly(bombs);
+}
+
+/// Issue 10, case 6: a one-line spec of 10⁶ lights gave a 64 MB message and
+/// a 50 MB `dynamic` name a 157 MB one. Each is refused by the size limit,
+/// and an error in a long line just under the limits quotes an excerpt.
+#[test]
+fn issue_10_case_6_messages_stay_short() {
+    refused_briefly(size_bombs());
+}
+
+/// Issue 10, case 2: the constants that overflowed the folder, so that
+/// the WGSL held a constant expression naga's WGSL front end refuses
+/// ("Float literal is infinite"), are refused by the spec check, with a
+/// span on the field and the range allowed.
+#[test]
+fn issue_10_case_2_overflowing_constants_are_refused_with_a_span() {
+    for (text, kind, field, column, allowed) in [
+        (
+            "Scene(lights: [(position: (1, 0, 0, 1e-45))])",
+            Kind::PointOutOfRange,
+            "lights[0].position",
+            27,
+            "w = 0 for a light at infinity",
+        ),
+        (
+            "Scene(front: (diffuse: (3e38, 0, 0, 1)), lights: [(diffuse: (2, 2, 2, 1))])",
+            Kind::OutOfRange,
+            "front.diffuse[0]",
+            25,
+            "-1024 to 1024",
+        ),
+        (
+            "Scene(front: (emission: (3.4e38, 0, 0, 1), ambient: (1, 0, 0, 1)), scene_ambient: (1, 0, 0, 1))",
+            Kind::OutOfRange,
+            "front.emission[0]",
+            26,
+            "-1024 to 1024",
+        ),
+        (
+            "Scene(lights: [(position: (3e38, 0, 0, 1))])",
+            Kind::OutOfRange,
+            "lights[0].position[0]",
+            28,
+            "2^126",
+        ),
+    ] {
+        let err = spec::parse(text.as_bytes(), "case2.ron").expect_err(text);
+        assert_eq!(err.kind(), kind, "{text}: {err}");
+        assert_eq!(err.field(), Some(field), "{text}: {err}");
+        assert_eq!(located(&err), Some((1, column)), "{text}: {err}");
+        assert!(err.to_string().contains(allowed), "{text}: {err}");
+    }
+}
+
+/// Issue 10, case 3: `f32::MAX` as a colour passed the spec check and
+/// failed the IR verifier, an internal compiler error. The check and the
+/// verifier now share `ir::fits`, and the value range keeps it out of the
+/// IR: it is the user's spanned error, for a colour as for every number.
+#[test]
+fn issue_10_case_3_f32_max_is_the_users_error_not_an_internal_one() {
+    for (text, field) in [
+        (
+            "Scene(scene_ambient: (3.4028235e38, 0, 0, 1))",
+            "scene_ambient[0]",
+        ),
+        (
+            "Scene(lights: [(position: (3.4028235e38, 0, 0, 0))])",
+            "lights[0].position[0]",
+        ),
+        (
+            "Scene(lights: [(constant_attenuation: 3.4028235e38)])",
+            "lights[0].constant_attenuation",
+        ),
+        (
+            "Scene(fog: (mode: Exp, density: 3.4028235e38))",
+            "fog.density",
+        ),
+        (
+            "Scene(model_view: ((3.4028235e38, 0, 0, 0), (0, 1, 0, 0), (0, 0, 1, 0), (0, 0, 0, 1)))",
+            "model_view[0][0]",
+        ),
+    ] {
+        let err = spec::parse(text.as_bytes(), "case3.ron").expect_err(text);
+        assert_eq!(err.kind(), Kind::OutOfRange, "{text}: {err}");
+        assert_eq!(err.field(), Some(field), "{text}: {err}");
+        assert!(located(&err).is_some(), "{text}: {err}");
+        assert!(!err.to_string().contains("internal"), "{text}: {err}");
+    }
+}
+
 /// A file over the limit is refused by `load` without being read whole,
 /// and `read` stops one byte past the limit.
 #[test]
-fn issue10_case5_load_and_read_refuse_a_large_input() {
+fn issue_10_case_5_load_and_read_refuse_a_large_input() {
     let path = std::env::temp_dir().join(format!("lightc-large-{}.ron", std::process::id()));
     std::fs::write(&path, vec![b' '; spec::MAX_SPEC_BYTES + 1]).unwrap();
     let err = spec::load(&path).expect_err("too large");
@@ -1014,7 +1150,7 @@ fn issue10_case5_load_and_read_refuse_a_large_input() {
 /// paths, reasons for the names that cannot be parameters, and one
 /// `error:` prefix in every rendering, `Debug` included.
 #[test]
-fn issue10_case7_suggestions_and_reasons() {
+fn issue_10_case_7_suggestions_and_reasons() {
     let help = |text: &str| {
         let err = spec::parse(text.as_bytes(), "s.ron").expect_err(text);
         (err.help().map(str::to_owned), err.message().to_owned())

@@ -202,7 +202,7 @@ fn glsl_passes_glslang() {
 /// f32 constant for the verifier as for `ir::fits`; the next decimal up is
 /// not, and the folder refuses to make it.
 #[test]
-fn issue10_case3_the_verifier_and_the_folder_share_one_definition() {
+fn issue_10_case_3_the_verifier_and_the_folder_share_one_definition() {
     use lightc::ir::{Binary, Const, Expr, fits};
     assert!(fits(3.402_823_5e38, false));
     assert!(!fits(3.402_823_6e38, false));
@@ -229,7 +229,7 @@ fn issue10_case3_the_verifier_and_the_folder_share_one_definition() {
 /// Issue 10, case 2: specs at the edges of the value range compile on every
 /// target, specialised and everything-on, and what they emit reads back.
 #[test]
-fn issue10_case2_the_edges_of_the_value_range_compile_on_every_target() {
+fn issue_10_case_2_the_edges_of_the_value_range_compile_on_every_target() {
     let most = lightc::spec::MAX_MAGNITUDE;
     let specs = [
         // Colours at ±2^10, products of them folded.
@@ -292,4 +292,27 @@ fn spirv_round_trips_through_naga() {
                 .unwrap_or_else(|e| panic!("{name}, flip_y {flip_y}: {e}"));
         }
     }
+}
+
+/// Issue 10, case 2: the oracle that reads every emitted WGSL back can see
+/// the defect. The WGSL the folder used to leave for a light at
+/// `(1, 0, 0, 1e-45)` is refused by naga's WGSL front end, as by wgpu's
+/// `create_shader_module`; its SPIR-V counterpart was valid, which is why
+/// the WGSL text itself must be re-read.
+#[test]
+fn issue_10_case_2_wgsl_reread_refuses_an_overflowing_constant_expression() {
+    let shader = |expr: &str| {
+        format!(
+            "@fragment fn fs_main() -> @location(0) vec4<f32> {{\n    let p = {expr};\n    return vec4<f32>(p, 1.0);\n}}\n"
+        )
+    };
+    let tiny = format!("0.{}1f", "0".repeat(44));
+    let overflow = shader(&format!("vec3<f32>(1f, 0f, 0f) / vec3({tiny})"));
+    let error = lightc_tests::fuzz::reread_wgsl(&overflow, false).unwrap_err();
+    assert!(error.contains("infinite"), "{error}");
+    let product = shader("vec3<f32>(3e38f, 0f, 0f) * vec3(2f)");
+    assert!(lightc_tests::fuzz::reread_wgsl(&product, false).is_err());
+    // The same shape with a constant in range reads back.
+    let fine = shader("vec3<f32>(1f, 0f, 0f) / vec3(0.5f)");
+    lightc_tests::fuzz::reread_wgsl(&fine, false).unwrap();
 }
