@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! cargo run --release --manifest-path fuzz/Cargo.toml --no-default-features \
-//!     --bin lightc-fuzz -- [--inputs N] [--seed S] [--threads T] \
+//!     --bin lightc-fuzz -- [--inputs N] [--start I] [--seed S] [--threads T] \
 //!     [--external-every K] [--findings DIR] [--seconds S]
 //! ```
 //!
@@ -12,7 +12,8 @@
 //! builds lightc and naga alone, not wgpu.
 //!
 //! `--inputs` is the total (default 10⁶), split evenly between generated and
-//! mutated inputs. naga's WGSL and SPIR-V front ends and validator see every
+//! mutated inputs; `--start I` begins at input `I` (an input's index is its
+//! seed, so a range of a long sweep reruns alone). naga's WGSL and SPIR-V front ends and validator see every
 //! accepted spec; `spirv-val` and `glslangValidator` see a stratified subset:
 //! every K-th accepted spec of each half (default K = 200, 0 for none),
 //! because one run of each tool costs milliseconds per shader. Each finding is
@@ -62,6 +63,7 @@ fn seeds() -> Vec<Vec<u8>> {
 
 struct Args {
     inputs: usize,
+    start: usize,
     seed: u64,
     threads: usize,
     external_every: usize,
@@ -72,6 +74,7 @@ struct Args {
 fn args() -> Result<Args, String> {
     let mut args = Args {
         inputs: 1_000_000,
+        start: 0,
         seed: 0x11_9c7e,
         threads: std::thread::available_parallelism().map_or(1, usize::from),
         external_every: 200,
@@ -83,6 +86,7 @@ fn args() -> Result<Args, String> {
         let mut value = || it.next().ok_or(format!("{flag} needs a value"));
         match flag.as_str() {
             "--inputs" => args.inputs = value()?.parse().map_err(|e| format!("--inputs: {e}"))?,
+            "--start" => args.start = value()?.parse().map_err(|e| format!("--start: {e}"))?,
             "--seed" => args.seed = value()?.parse().map_err(|e| format!("--seed: {e}"))?,
             "--threads" => {
                 args.threads = value()?.parse().map_err(|e| format!("--threads: {e}"))?;
@@ -114,7 +118,21 @@ struct Counts {
     findings: AtomicUsize,
 }
 
+std::thread_local! {
+    /// The index of the input this thread is on, for the panic hook.
+    static CURRENT: std::cell::Cell<Option<usize>> = const { std::cell::Cell::new(None) };
+}
+
 fn main() -> std::process::ExitCode {
+    // Every panic names the input it happened on (the oracle catches its
+    // own, which are findings; the hook says where any other one was).
+    let hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if let Some(i) = CURRENT.with(std::cell::Cell::get) {
+            eprintln!("panic on input {i}:");
+        }
+        hook(info);
+    }));
     let args = match args() {
         Ok(args) => args,
         Err(e) => {
@@ -128,7 +146,7 @@ fn main() -> std::process::ExitCode {
     let scratch = std::env::temp_dir().join(format!("lightc-fuzz-{}", std::process::id()));
     std::fs::create_dir_all(&scratch).expect("scratch directory");
     let started = Instant::now();
-    let next = AtomicUsize::new(0);
+    let next = AtomicUsize::new(args.start);
     std::thread::scope(|scope| {
         for thread in 0..args.threads.max(1) {
             let (args, seeds, counts, found, next, scratch) =
@@ -147,12 +165,27 @@ fn main() -> std::process::ExitCode {
                     }
                     // Input i is generated when even, mutated when odd; its
                     // own seed makes it reproducible alone.
+                    CURRENT.with(|c| c.set(Some(i)));
                     let mut rng = Rng::new(args.seed ^ (i as u64).wrapping_mul(0x9e37_79b9));
                     let generated = i % 2 == 0;
-                    let bytes = if generated {
-                        fuzz::generate(&mut rng).into_bytes()
-                    } else {
-                        fuzz::mutate(&seeds[rng.below(seeds.len())], &mut rng)
+                    // The oracle catches its own panics; one in making the
+                    // input is a finding too, named by its index.
+                    let made = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                        if generated {
+                            fuzz::generate(&mut rng).into_bytes()
+                        } else {
+                            fuzz::mutate(&seeds[rng.below(seeds.len())], &mut rng)
+                        }
+                    }));
+                    let Ok(bytes) = made else {
+                        record(
+                            found,
+                            &args.findings,
+                            counts,
+                            format!("panic: making input {i}"),
+                            Vec::new(),
+                        );
+                        continue;
                     };
                     let half = if generated {
                         &counts.generated
@@ -176,7 +209,7 @@ fn main() -> std::process::ExitCode {
                                         found,
                                         &args.findings,
                                         counts,
-                                        format!("external: {e}"),
+                                        format!("external: input {i}: {e}"),
                                         bytes,
                                     );
                                 }
@@ -187,7 +220,7 @@ fn main() -> std::process::ExitCode {
                             found,
                             &args.findings,
                             counts,
-                            format!("{}: {}", finding.what, finding.detail),
+                            format!("{}: input {i}: {}", finding.what, finding.detail),
                             bytes,
                         ),
                     }
