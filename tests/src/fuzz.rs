@@ -929,17 +929,21 @@ pub fn mutate(seed: &[u8], rng: &mut Rng) -> Vec<u8> {
                 bytes.splice(to..to, piece);
             }
             3 => {
-                // A number replaced by one at an edge.
-                let text = String::from_utf8_lossy(&bytes).into_owned();
-                let digits: Vec<usize> = text
-                    .char_indices()
-                    .filter(|(_, c)| c.is_ascii_digit())
+                // A number replaced by one at an edge. Byte offsets, not a
+                // lossy decoding's: a U+FFFD for an invalid byte is three
+                // bytes long, and offsets into it ran past the input (the
+                // sweep found it; `mutate_takes_invalid_utf8` below).
+                let digits: Vec<usize> = bytes
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, b)| b.is_ascii_digit())
                     .map(|(i, _)| i)
                     .collect();
                 if let Some(&i) = digits.get(rng.below(digits.len().max(1))) {
-                    let end = text[i..]
-                        .find(|c: char| !(c.is_ascii_alphanumeric() || c == '.' || c == '-'))
-                        .map_or(text.len(), |n| i + n);
+                    let end = bytes[i..]
+                        .iter()
+                        .position(|&b| !(b.is_ascii_alphanumeric() || b == b'.' || b == b'-'))
+                        .map_or(bytes.len(), |n| i + n);
                     let token = rng.pick(&TOKENS[20..30]);
                     bytes.splice(i..end, token.bytes());
                 }
@@ -961,5 +965,24 @@ mod tests {
     fn object_points_map_back() {
         let m = lightc::spec::IDENTITY;
         assert_eq!(object_point(&m, [1.0, 2.0, 3.0]), Some([1.0, 2.0, 3.0]));
+    }
+
+    /// A finding of the sweep (input 465 555 of seed `0x119c7e`): the
+    /// mutator took a number's offsets from a lossy decoding of the bytes,
+    /// whose U+FFFD is three bytes for one invalid byte, and sliced past
+    /// the end of a seed that an earlier mutation had made invalid UTF-8.
+    #[test]
+    fn mutate_takes_invalid_utf8() {
+        let seeds: [&[u8]; 3] = [
+            b"\xff\xff\xff\xff\xff\xff(1, 2.5, 3e4, 1)",
+            b"Scene(\xc3 lights: [(position: (\xff1.0, 2.0, \xfe3.0, 1))])",
+            b"\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff 1 2 3 4 5 6 7 8",
+        ];
+        let mut rng = Rng::new(0x465_555);
+        for _ in 0..3000 {
+            for seed in seeds {
+                mutate(seed, &mut rng);
+            }
+        }
     }
 }
