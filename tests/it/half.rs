@@ -83,7 +83,7 @@ fn every_f16_node_holds_an_f16_value_in_the_f32_run() {
     let mut rng = Rng::new(0x4a1f);
     let mut checked = 0;
     for scene in specs() {
-        let compiled = lightc::compile(&half(&scene), &Options::default()).unwrap();
+        let compiled = lightc_tests::compile(&half(&scene), &Options::default()).unwrap();
         let program = compiled.program();
         let halves: Vec<usize> = (0..program.nodes.len())
             .filter(|&i| program.nodes[i].ty.is_half())
@@ -158,7 +158,7 @@ fn the_interpreter_lies_in_its_own_f16_bound() {
     let mut scenes = specs();
     scenes.extend((0..100).map(|_| random::scene(&mut rng)));
     for scene in scenes {
-        let compiled = lightc::compile(&half(&scene), &Options::default()).unwrap();
+        let compiled = lightc_tests::compile(&half(&scene), &Options::default()).unwrap();
         for _ in 0..8 {
             let (position, normal) = random::sample(&mut rng);
             for front_facing in [true, false] {
@@ -190,7 +190,7 @@ fn the_interpreter_lies_in_its_own_f16_bound() {
 fn measure(scenes: &[Scene], rng: &mut Rng, samples: usize) -> (f64, f64, usize) {
     let (mut max, mut sum, mut count) = (0.0f64, 0.0, 0);
     for scene in scenes {
-        let compiled = lightc::compile(&half(scene), &Options::default()).unwrap();
+        let compiled = lightc_tests::compile(&half(scene), &Options::default()).unwrap();
         for _ in 0..samples {
             let (position, normal) = random::sample(rng);
             let len = normal.iter().map(|c| c * c).sum::<f64>().sqrt();
@@ -268,7 +268,7 @@ fn half_is_finite_on_every_spec_and_random_scene() {
     let mut scenes = specs();
     scenes.extend((0..300).map(|_| random::scene(&mut rng)));
     for scene in scenes {
-        let compiled = lightc::compile(&half(&scene), &Options::default()).unwrap();
+        let compiled = lightc_tests::compile(&half(&scene), &Options::default()).unwrap();
         for _ in 0..8 {
             let (position, normal) = random::sample(&mut rng);
             let sample = Sample { position, normal };
@@ -293,7 +293,7 @@ fn exact_and_fast_programs_have_no_f16() {
                 accuracy,
                 ..scene.clone()
             };
-            let compiled = lightc::compile(&scene, &Options::default()).unwrap();
+            let compiled = lightc_tests::compile(&scene, &Options::default()).unwrap();
             assert!(!compiled.lowered().half);
             assert!(compiled.program().nodes.iter().all(|n| !n.ty.is_half()));
             assert!(!compiled.wgsl().unwrap().contains("f16"));
@@ -305,7 +305,7 @@ fn exact_and_fast_programs_have_no_f16() {
 fn half_compiles_to_wgsl_and_spirv_and_refuses_glsl() {
     let scene = lightc::spec::load(&lightc_tests::workspace_root().join("specs/half.ron")).unwrap();
     assert_eq!(scene.accuracy, Accuracy::Half);
-    let compiled = lightc::compile(&scene, &Options::default()).unwrap();
+    let compiled = lightc_tests::compile(&scene, &Options::default()).unwrap();
     let wgsl = compiled.wgsl().unwrap();
     assert!(wgsl.starts_with("enable f16;"), "{wgsl}");
     let asm = compiled.spirv_asm().unwrap();
@@ -338,4 +338,43 @@ fn half_is_an_ordinary_tier() {
             .contains("`Exact`, `Fast`, `Approximate` or `Half`"),
         "{error}"
     );
+}
+
+/// Issue 10, case 4: `Scene(accuracy: Half, lights: [])` folds to a
+/// program with no f16 node, and still refuses GLSL: the refusal follows
+/// the tier the spec asks for, not what the scene happens to fold to.
+#[test]
+fn issue_10_case_4_half_refuses_glsl_even_when_nothing_is_f16() {
+    for text in [
+        "Scene(accuracy: Half, lights: [])",
+        "Scene(accuracy: Half, lights: [], shading: PerFragment)",
+        "Scene(accuracy: Half, front: (diffuse: (0, 0, 0, 1)), lights: [(specular: (0, 0, 0, 1))])",
+    ] {
+        let scene = lightc::spec::parse(text.as_bytes(), "inline.ron").unwrap();
+        let compiled = lightc_tests::compile(&scene, &Options::default()).unwrap();
+        assert!(!compiled.lowered().half, "{text}: folds to no f16");
+        for version in [
+            GlslVersion::Desktop(330),
+            GlslVersion::Es(300),
+            GlslVersion::Desktop(450),
+        ] {
+            for stage in Stage::ALL {
+                let error = compiled.glsl(version, stage).unwrap_err();
+                assert!(
+                    matches!(error, EmitError::Unsupported { tier: "Half", .. }),
+                    "{text}: {error:?}"
+                );
+            }
+        }
+        // WGSL and SPIR-V still compile, as for every `Half` scene.
+        compiled.wgsl().unwrap();
+        compiled.spirv().unwrap();
+        // The bindings' defaults and the runtime's targets agree.
+        assert!(
+            !lightc::build::Target::defaults_for(scene.accuracy)
+                .iter()
+                .any(|t| matches!(t, lightc::build::Target::Glsl(_)))
+        );
+        assert!(!lightc_runtime::Target::Glsl.accepts(scene.accuracy));
+    }
 }

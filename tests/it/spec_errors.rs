@@ -160,6 +160,113 @@ const CASES: &[Case] = &[
         9,
         Some("lights[32]"),
     ),
+    // The value range (issue 10, cases 2 and 3).
+    case(
+        "issue10_case2_point_at_infinity",
+        Kind::PointOutOfRange,
+        4,
+        27,
+        Some("lights[0].position"),
+    ),
+    case(
+        "issue10_case2_colour_product",
+        Kind::OutOfRange,
+        4,
+        23,
+        Some("front.diffuse[0]"),
+    ),
+    case(
+        "issue10_case2_emission_plus_ambient",
+        Kind::OutOfRange,
+        3,
+        24,
+        Some("front.emission[0]"),
+    ),
+    case(
+        "issue10_case3_f32_max_colour",
+        Kind::OutOfRange,
+        4,
+        23,
+        Some("scene_ambient[0]"),
+    ),
+    case(
+        "point_w_rounds_to_zero",
+        Kind::PointOutOfRange,
+        2,
+        27,
+        Some("lights[0].position"),
+    ),
+    case(
+        "shape_sample_out_of_range",
+        Kind::PointOutOfRange,
+        5,
+        16,
+        Some("lights[0].shape"),
+    ),
+    case(
+        "colour_range",
+        Kind::OutOfRange,
+        2,
+        34,
+        Some("lights[0].specular[2]"),
+    ),
+    // Input limits and diagnostics (issue 10, cases 5 to 7).
+    case(
+        "issue10_case5_deep_brackets",
+        Kind::TooDeep,
+        3,
+        56,
+        Some("lights[0].position[0]"),
+    ),
+    case(
+        "issue10_case5_deep_fields",
+        Kind::TooDeep,
+        2,
+        262,
+        Some("front"),
+    ),
+    case(
+        "issue10_case6_long_line",
+        Kind::OutOfRange,
+        3,
+        742,
+        Some("lights[20].spot_cutoff"),
+    ),
+    case(
+        "issue10_case7_did_you_mean_field",
+        Kind::UnknownField,
+        2,
+        15,
+        Some("front.shinyness"),
+    ),
+    case(
+        "issue10_case7_did_you_mean_variant",
+        Kind::UnknownVariant,
+        2,
+        16,
+        Some("shading"),
+    ),
+    case(
+        "issue10_case7_did_you_mean_dynamic",
+        Kind::UnknownParam,
+        4,
+        15,
+        Some("dynamic[0]"),
+    ),
+    case(
+        "issue10_case7_model_view_is_not_a_parameter",
+        Kind::UnknownParam,
+        2,
+        17,
+        Some("dynamic[0]"),
+    ),
+    case(
+        "issue10_case7_fog_is_compile_time",
+        Kind::UnknownParam,
+        2,
+        38,
+        Some("dynamic[0]"),
+    ),
     case("not_affine", Kind::NotAffine, 6, 25, Some("model_view")),
     case("singular", Kind::Singular, 3, 17, Some("model_view")),
     case("nearly_singular", Kind::Singular, 3, 17, Some("model_view")),
@@ -608,12 +715,61 @@ fn range_edges() {
     );
     // -0.0 is not below 0.
     assert_eq!(ok("Scene(lights: [(linear_attenuation: -0.0)])"), Ok(()));
-    // f32::MAX itself is fine; twice it is not.
-    assert_eq!(ok("Scene(scene_ambient: (3.4028235e38, 0, 0, 1))"), Ok(()));
+    // The value range: colours within 2^10, other numbers within 2^126;
+    // beyond f32 is its own kind of error.
+    for colour in ["1024", "-1024", "1024.0", "0.5"] {
+        assert_eq!(
+            ok(&format!("Scene(scene_ambient: ({colour}, 0, 0, 1))")),
+            Ok(())
+        );
+    }
+    for colour in ["1024.0001", "-1025", "3.4028235e38"] {
+        assert_eq!(
+            bad(&format!("Scene(front: (emission: (0, {colour}, 0, 1)))")),
+            Some(Kind::OutOfRange),
+            "{colour}"
+        );
+    }
+    let most = "8.507059173023462e37"; // 2^126
+    assert_eq!(
+        ok(&format!(
+            "Scene(lights: [(position: ({most}, 0, -{most}, 1))])"
+        )),
+        Ok(())
+    );
+    assert_eq!(
+        ok(&format!(
+            "Scene(lights: [(linear_attenuation: {most}, spot_direction: ({most}, 0, 0))])"
+        )),
+        Ok(())
+    );
+    for value in ["8.507059173023463e37", "3.4028235e38", "-1e38"] {
+        assert_eq!(
+            bad(&format!(
+                "Scene(lights: [(spot_direction: (0, 0, {value}), spot_cutoff: 10)])"
+            )),
+            Some(Kind::OutOfRange),
+            "{value}"
+        );
+    }
     assert_eq!(
         bad("Scene(scene_ambient: (6.8e38, 0, 0, 1))"),
         Some(Kind::NotF32)
     );
+    // A light's point xyz / w: in range, or refused; w = 0 is directional.
+    assert_eq!(ok("Scene(lights: [(position: (1, 0, 0, 1e-30))])"), Ok(()));
+    assert_eq!(ok("Scene(lights: [(position: (0, 0, 0, 1e-40))])"), Ok(()));
+    for position in [
+        "(1, 0, 0, 1e-45)",
+        "(1e30, 0, 0, 1e-10)",
+        "(0, 0, 0, 1e-46)",
+    ] {
+        assert_eq!(
+            bad(&format!("Scene(lights: [(position: {position})])")),
+            Some(Kind::PointOutOfRange),
+            "{position}"
+        );
+    }
     for literal in ["inf", "+inf", "-inf", "NaN", "-NaN", "inff64", "NaNf64"] {
         assert_eq!(
             bad(&format!("Scene(front: (emission: (0, 0, {literal}, 1)))")),
@@ -852,4 +1008,304 @@ fn never_panics() {
             }
         }
     }
+}
+
+/// One bomb: its name, its bytes and the kind of error it must get.
+type Bomb = (&'static str, Vec<u8>, Kind);
+
+/// The nesting bombs of issue 10, case 5: `(`, `[` and struct fields
+/// 10⁵ deep, unclosed.
+fn nesting_bombs() -> Vec<Bomb> {
+    let n = 100_000;
+    vec![
+        ("( x 10^5", "(".repeat(n).into_bytes(), Kind::TooDeep),
+        ("[ x 10^5", "[".repeat(n).into_bytes(), Kind::TooDeep),
+        (
+            "fields x 10^5",
+            format!("Scene({}", "front: (".repeat(n)).into_bytes(),
+            Kind::TooDeep,
+        ),
+        (
+            // 12 bytes a level: 5 x 10^4 levels stay under the size limit.
+            "fields and lists x 5 x 10^4",
+            format!("Scene(lights: [{}", "(position: [".repeat(n / 2)).into_bytes(),
+            Kind::TooDeep,
+        ),
+    ]
+}
+
+/// The size bombs of issue 10, case 6 (10⁶ lights on one line, a 50 MB
+/// string, a 50 MB file), and inputs just under the limits, whose errors
+/// the span scanner must locate and quote briefly.
+fn size_bombs() -> Vec<Bomb> {
+    let lights = |element: &str, count: usize| {
+        let mut text = String::from("Scene(lights: [");
+        for _ in 0..count {
+            text.push_str(element);
+        }
+        text.push_str("])");
+        text
+    };
+    vec![
+        (
+            "10^6 lights on one line",
+            lights("(position: (1, 2, 3, 1)), ", 1_000_000).into_bytes(),
+            Kind::TooLarge,
+        ),
+        (
+            "10^6 empty lights on one line",
+            lights("(),", 1_000_000).into_bytes(),
+            Kind::TooLarge,
+        ),
+        (
+            "3 x 10^5 empty lights, under the size limit",
+            lights("(),", 300_000).into_bytes(),
+            Kind::TooManyElements,
+        ),
+        (
+            "a 50 MB string",
+            format!("Scene(dynamic: [\"{}\"])", "a".repeat(50 << 20)).into_bytes(),
+            Kind::TooLarge,
+        ),
+        (
+            "a 50 MB file",
+            format!("Scene() // {}", "x".repeat(50 << 20)).into_bytes(),
+            Kind::TooLarge,
+        ),
+        (
+            "a string just under the size limit",
+            format!(
+                "Scene(dynamic: [\"{}\"])",
+                "a".repeat(spec::MAX_SPEC_BYTES - 100)
+            )
+            .into_bytes(),
+            Kind::UnknownParam,
+        ),
+        (
+            "an unknown field at the end of a long line",
+            format!(
+                "{}, {}: 1)",
+                lights("(position: (1, 2, 3, 1)), ", 30).trim_end_matches(')'),
+                "x".repeat(spec::MAX_SPEC_BYTES - 2000)
+            )
+            .into_bytes(),
+            Kind::UnknownField,
+        ),
+        (
+            "2 x 10^4 lights on one line, under the size limit",
+            lights("(position: (1, 2, 3, 1)), ", 20_000).into_bytes(),
+            Kind::TooManyLights,
+        ),
+    ]
+}
+
+/// Each bomb is refused by its own kind, with a message under 4 KB, one
+/// `error:` prefix and, where it is located, an excerpt of at most
+/// `EXCERPT_CHARS` characters. (Time and memory are measured by
+/// `fuzz/bombs.sh`, not asserted: `docs/spec-format.md`, "Limits".)
+fn refused_briefly(bombs: Vec<Bomb>) {
+    for (name, bytes, kind) in bombs {
+        let err = spec::parse(&bytes, "bomb.ron").expect_err(name);
+        let rendered = err.to_string();
+        assert_eq!(err.kind(), kind, "{name}:\n{rendered}");
+        assert!(rendered.len() < 4096, "{name}: {} bytes", rendered.len());
+        assert_eq!(rendered.matches("error:").count(), 1, "{name}");
+        if kind != Kind::TooLarge {
+            assert!(located(&err).is_some(), "{name}:\n{rendered}");
+            // The quoted line is an excerpt of at most EXCERPT_CHARS characters (and the `…`s).
+            let quoted = rendered.lines().nth(3).unwrap_or_default();
+            let excerpt = quoted.split_once(" | ").map_or("", |(_, line)| line);
+            assert!(
+                excerpt.chars().count() <= spec::EXCERPT_CHARS + 2,
+                "{name}: {quoted}"
+            );
+        }
+    }
+}
+
+/// Issue 10, case 5: nesting 10⁵ deep took seconds and gigabytes, then
+/// aborted. It is refused at the 33rd level (`MAX_DEPTH`), located there,
+/// by a prescan that keeps nothing per level.
+#[test]
+fn issue_10_case_5_nesting_bombs_are_refused_at_the_depth_limit() {
+    let bombs = nesting_bombs();
+    for (name, bytes, _) in &bombs {
+        let err = spec::parse(bytes, "bomb.ron").expect_err(name);
+        // The 33rd bracket is where the error points.
+        let at = err
+            .column()
+            .unwrap_or_else(|| panic!("{name}: not located: {err}"));
+        let opened = bytes[..at]
+            .iter()
+            .filter(|&&b| b == b'(' || b == b'[')
+            .count();
+        assert_eq!(opened, spec::MAX_DEPTH + 1, "{name}: {err}");
+    }
+    refused_briefly(bombs);
+}
+
+/// Issue 10, case 6: a one-line spec of 10⁶ lights gave a 64 MB message and
+/// a 50 MB `dynamic` name a 157 MB one. Each is refused by the size limit,
+/// and an error in a long line just under the limits quotes an excerpt.
+#[test]
+fn issue_10_case_6_messages_stay_short() {
+    refused_briefly(size_bombs());
+}
+
+/// Issue 10, case 2: the constants that overflowed the folder, so that
+/// the WGSL held a constant expression naga's WGSL front end refuses
+/// ("Float literal is infinite"), are refused by the spec check, with a
+/// span on the field and the range allowed.
+#[test]
+fn issue_10_case_2_overflowing_constants_are_refused_with_a_span() {
+    for (text, kind, field, column, allowed) in [
+        (
+            "Scene(lights: [(position: (1, 0, 0, 1e-45))])",
+            Kind::PointOutOfRange,
+            "lights[0].position",
+            27,
+            "w = 0 for a light at infinity",
+        ),
+        (
+            "Scene(front: (diffuse: (3e38, 0, 0, 1)), lights: [(diffuse: (2, 2, 2, 1))])",
+            Kind::OutOfRange,
+            "front.diffuse[0]",
+            25,
+            "-1024 to 1024",
+        ),
+        (
+            "Scene(front: (emission: (3.4e38, 0, 0, 1), ambient: (1, 0, 0, 1)), scene_ambient: (1, 0, 0, 1))",
+            Kind::OutOfRange,
+            "front.emission[0]",
+            26,
+            "-1024 to 1024",
+        ),
+        (
+            "Scene(lights: [(position: (3e38, 0, 0, 1))])",
+            Kind::OutOfRange,
+            "lights[0].position[0]",
+            28,
+            "2^126",
+        ),
+    ] {
+        let err = spec::parse(text.as_bytes(), "case2.ron").expect_err(text);
+        assert_eq!(err.kind(), kind, "{text}: {err}");
+        assert_eq!(err.field(), Some(field), "{text}: {err}");
+        assert_eq!(located(&err), Some((1, column)), "{text}: {err}");
+        assert!(err.to_string().contains(allowed), "{text}: {err}");
+    }
+}
+
+/// Issue 10, case 3: `f32::MAX` as a colour passed the spec check and
+/// failed the IR verifier, an internal compiler error. The check and the
+/// verifier now share `ir::fits`, and the value range keeps it out of the
+/// IR: it is the user's spanned error, for a colour as for every number.
+#[test]
+fn issue_10_case_3_f32_max_is_the_users_error_not_an_internal_one() {
+    for (text, field) in [
+        (
+            "Scene(scene_ambient: (3.4028235e38, 0, 0, 1))",
+            "scene_ambient[0]",
+        ),
+        (
+            "Scene(lights: [(position: (3.4028235e38, 0, 0, 0))])",
+            "lights[0].position[0]",
+        ),
+        (
+            "Scene(lights: [(constant_attenuation: 3.4028235e38)])",
+            "lights[0].constant_attenuation",
+        ),
+        (
+            "Scene(fog: (mode: Exp, density: 3.4028235e38))",
+            "fog.density",
+        ),
+        (
+            "Scene(model_view: ((3.4028235e38, 0, 0, 0), (0, 1, 0, 0), (0, 0, 1, 0), (0, 0, 0, 1)))",
+            "model_view[0][0]",
+        ),
+    ] {
+        let err = spec::parse(text.as_bytes(), "case3.ron").expect_err(text);
+        assert_eq!(err.kind(), Kind::OutOfRange, "{text}: {err}");
+        assert_eq!(err.field(), Some(field), "{text}: {err}");
+        assert!(located(&err).is_some(), "{text}: {err}");
+        assert!(!err.to_string().contains("internal"), "{text}: {err}");
+    }
+}
+
+/// A file over the limit is refused by `load` without being read whole,
+/// and `read` stops one byte past the limit.
+#[test]
+fn issue_10_case_5_load_and_read_refuse_a_large_input() {
+    let path = std::env::temp_dir().join(format!("lightc-large-{}.ron", std::process::id()));
+    std::fs::write(&path, vec![b' '; spec::MAX_SPEC_BYTES + 1]).unwrap();
+    let err = spec::load(&path).expect_err("too large");
+    assert_eq!(err.kind(), Kind::TooLarge);
+    assert!(
+        err.message()
+            .contains(&(spec::MAX_SPEC_BYTES + 1).to_string()),
+        "{err}"
+    );
+    std::fs::remove_file(&path).unwrap();
+    let endless = std::io::repeat(b' ');
+    let err = spec::read(endless, "<stdin>").expect_err("too large");
+    assert_eq!(err.kind(), Kind::TooLarge);
+    let ok = spec::read(&b"Scene()"[..], "<stdin>").expect("a small spec");
+    assert_eq!(ok, lightc::Scene::default());
+}
+
+/// Issue 10, case 7: "did you mean" for fields, variants and `dynamic`
+/// paths, reasons for the names that cannot be parameters, and one
+/// `error:` prefix in every rendering, `Debug` included.
+#[test]
+fn issue_10_case_7_suggestions_and_reasons() {
+    let help = |text: &str| {
+        let err = spec::parse(text.as_bytes(), "s.ron").expect_err(text);
+        (err.help().map(str::to_owned), err.message().to_owned())
+    };
+    for (text, suggestion) in [
+        ("Scene(front: (shinyness: 1))", "shininess"),
+        ("Scene(lights: [(positon: (0, 0, 1, 0))])", "position"),
+        ("Scene(shading: PerFragmnet)", "PerFragment"),
+        ("Scene(model: blinnphong)", "BlinnPhong"),
+        ("Scene(fog: (mode: Lineer))", "Linear"),
+        (
+            "Scene(lights: [()], dynamic: [\"lights[0].positon\"])",
+            "lights[0].position",
+        ),
+        ("Scene(dynamic: [\"frnot.diffuse\"])", "front.diffuse"),
+        ("Scene(dynamic: [\"scene_ambiant\"])", "scene_ambient"),
+        ("Scene(scene_ambeint: (0, 0, 0, 1))", "scene_ambient"),
+    ] {
+        assert_eq!(
+            help(text).0,
+            Some(format!("did you mean `{suggestion}`?")),
+            "{text}"
+        );
+    }
+    // Nothing close, or two names as close: no guess.
+    assert_eq!(help("Scene(fog: (mode: Exp3))").0, None);
+    assert_eq!(help("Scene(front: (colour: (1, 1, 1, 1)))").0, None);
+    // A light the scene lacks is not a misspelling.
+    assert_eq!(
+        help("Scene(lights: [()], dynamic: [\"lights[3].position\"])").0,
+        None
+    );
+    for (path, reason) in [
+        ("model_view", "always uniforms"),
+        ("projection", "always uniforms"),
+        ("fog.density", "fog is compile-time only"),
+        ("fog", "fog is compile-time only"),
+        ("textures.diffuse", "compile-time only"),
+        ("shading", "fixed at compile time"),
+        ("lights[0].shape", "shape is compile-time only"),
+    ] {
+        let (_, message) = help(&format!("Scene(lights: [()], dynamic: [\"{path}\"])"));
+        assert!(message.contains(reason), "{path}: {message}");
+    }
+    let err = spec::parse(b"Scene(front: (shinyness: 1))", "s.ron").unwrap_err();
+    let debug = format!("{err:?}");
+    assert!(!debug.starts_with("error:"), "{debug}");
+    assert_eq!(format!("Error: {debug}").matches("rror:").count(), 1);
+    let compile_error = lightc::Error::from(err);
+    assert_eq!(format!("{compile_error:?}").matches("error:").count(), 0);
 }

@@ -79,7 +79,7 @@ pub(crate) fn random_quad(rng: &mut Rng) -> [(Sample, Surface); 4] {
 
 fn check_against_reference(scene: &Scene, rng: &mut Rng, samples: usize) -> f64 {
     lightc::spec::check(scene).unwrap_or_else(|e| panic!("{e}\n{scene:#?}"));
-    let compiled = lightc::compile(scene, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(scene, &Options::default()).expect("compiles");
     let uniforms = compiled.default_uniforms();
     let textures = compiled.textures();
     let mut worst: f64 = 0.0;
@@ -152,7 +152,7 @@ fn bump_lit(texels: Vec<[f64; 4]>, size: [u32; 2], light: [f64; 4], w: f64) -> f
     };
     scene.front.diffuse = [1.0; 4];
     lightc::spec::check(&scene).expect("valid");
-    let compiled = lightc::compile(&scene, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(&scene, &Options::default()).expect("compiles");
     compiled.eval_at(
         &Sample {
             position: [0.0; 3],
@@ -208,8 +208,8 @@ fn a_flat_normal_map_changes_nothing() {
         },
         ..base.clone()
     };
-    let plain = lightc::compile(&base, &Options::default()).expect("compiles");
-    let compiled = lightc::compile(&mapped, &Options::default()).expect("compiles");
+    let plain = lightc_tests::compile(&base, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(&mapped, &Options::default()).expect("compiles");
     let uniforms = plain.default_uniforms();
     let mut rng = Rng::new(0x7e47_0003);
     for _ in 0..200 {
@@ -257,7 +257,7 @@ fn a_tilted_normal_map_tilts_the_normal_towards_the_tangent() {
         scene
     };
     let shade = |scene: &Scene, w: f64| {
-        let compiled = lightc::compile(scene, &Options::default()).expect("compiles");
+        let compiled = lightc_tests::compile(scene, &Options::default()).expect("compiles");
         compiled.eval_at(
             &Sample {
                 position: [0.0; 3],
@@ -296,7 +296,7 @@ fn texel_probe(texture: Map) -> lightc::Compiled {
     scene.front.ambient = [1.0; 4];
     scene.front.diffuse = [1.0; 4];
     lightc::spec::check(&scene).expect("valid");
-    lightc::compile(&scene, &Options::default()).expect("compiles")
+    lightc_tests::compile(&scene, &Options::default()).expect("compiles")
 }
 
 #[test]
@@ -374,8 +374,8 @@ fn no_maps_cost_nothing() {
     let empty =
         lightc::spec::parse(b"Scene(shading: PerFragment, textures: ())", "b.ron").expect("parses");
     assert_eq!(plain, empty);
-    let a = lightc::compile(&plain, &Options::default()).expect("compiles");
-    let b = lightc::compile(&empty, &Options::default()).expect("compiles");
+    let a = lightc_tests::compile(&plain, &Options::default()).expect("compiles");
+    let b = lightc_tests::compile(&empty, &Options::default()).expect("compiles");
     assert_eq!(a.wgsl().unwrap(), b.wgsl().unwrap());
     assert_eq!(a.spirv().unwrap(), b.spirv().unwrap());
     assert!(!a.wgsl().unwrap().contains("texcoord"));
@@ -383,7 +383,7 @@ fn no_maps_cost_nothing() {
     // with a specular map samples nothing.
     let mut scene = spec("textured.ron");
     scene.front.specular = [0.0, 0.0, 0.0, 1.0];
-    let compiled = lightc::compile(&scene, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(&scene, &Options::default()).expect("compiles");
     assert_eq!(
         compiled.wgsl().unwrap().matches("textureSample(").count(),
         1
@@ -910,7 +910,7 @@ fn a_wrong_texel_fails_the_check() {
     // 1e-3, rendered with the same shaders, fails.
     let Some(devices) = devices() else { return };
     let scene = spec("textured.ron");
-    let compiled = lightc::compile(&scene, &Options::default()).expect("compiles");
+    let compiled = lightc_tests::compile(&scene, &Options::default()).expect("compiles");
     let mut changed = compiled.textures()[0].clone();
     let old = changed.stored(0, 0, 0, 0);
     changed.set_stored(0, 0, 0, 0, [old[0] - 1e-3, old[1], old[2], old[3]]);

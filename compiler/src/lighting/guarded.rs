@@ -276,16 +276,32 @@ pub(super) fn cosine_to_short(b: &mut Builder, n: Handle, v: Handle) -> Handle {
     b.mul(along, inverse)
 }
 
-/// `v · inverseSqrt(max(v·v, 2⁻¹²⁶))` and `|v| = (v·v) · inverseSqrt(…)`.
+/// `v · inverseSqrt(max(v·v, 2⁻¹²⁶))` and `|v| = sqrt(v·v)`.
 ///
 /// Zero for `v = 0` (0 times a finite number), but without the overflow
 /// scaling of [`safe_normalize_with_length`]: `v·v` overflows f32 for `|v|` above
 /// about 1.8e19 (the direction then becomes 0) and underflows below about
 /// 1e-19; the `Fast` tier trades those extremes for two operations fewer.
+/// The length is `sqrt(min(v·v, f32::MAX))`, not `(v·v) · inverseSqrt(v·v)`:
+/// past the overflow that product is `∞ · 0`, a NaN distance (and
+/// attenuation) that the fuzzing found
+/// (`tests/in/fuzz/fast_distance_overflow_nan.ron`). Capped, the distance
+/// stays finite (at most 1.8e19), so `k2 · d` is never `0 · ∞` either, and
+/// a light that far gets an attenuation of about 0 through `k1` or `k2`.
 ///
 /// For an `f16` vector the floor is f16's least normal, 2⁻¹⁴: the result
 /// is then shorter than 1 for `|v| < 2⁻⁷` (`docs/accuracy.md`, `Half`).
 pub(super) fn fast_normalize_with_length(b: &mut Builder, v: Handle) -> (Handle, Handle) {
+    let unit = fast_normalize(b, v);
+    let squared = b.dot(v, v);
+    let most = b.scalar_like(f64::from(f32::MAX), v);
+    let capped = b.binary(Binary::Min, squared, most);
+    let length = b.unary(Unary::Sqrt, capped);
+    (unit, length)
+}
+
+/// The unit vector of [`fast_normalize_with_length`] alone.
+pub(super) fn fast_normalize(b: &mut Builder, v: Handle) -> Handle {
     let squared = b.dot(v, v);
     let least = if b.ty(v).is_half() {
         F16_MIN_NORMAL
@@ -295,9 +311,7 @@ pub(super) fn fast_normalize_with_length(b: &mut Builder, v: Handle) -> (Handle,
     let floor = b.scalar_like(least, v);
     let squared_floored = b.max(squared, floor);
     let inverse = b.unary(Unary::InverseSqrt, squared_floored);
-    let unit = b.mul(v, inverse);
-    let length = b.mul(squared, inverse);
-    (unit, length)
+    b.mul(v, inverse)
 }
 
 /// `v / |v|` (0 for `v = 0`) and `|v|`, computed without overflow or
@@ -313,7 +327,15 @@ pub(super) fn fast_normalize_with_length(b: &mut Builder, v: Handle) -> (Handle,
 /// products cost less than three divisions on every target.
 fn safe_normalize_with_length(b: &mut Builder, v: Handle) -> (Handle, Handle) {
     let (u, m) = scaled(b, v);
-    let (unit, length) = fast_normalize_with_length(b, u);
+    // `u·u` is in [1, 3] or 0, so `(u·u) · inverseSqrt(…)` cannot be the
+    // `∞ · 0` that the unscaled Fast form must avoid: one product, not
+    // `sqrt(min(…))`.
+    let squared = b.dot(u, u);
+    let floor = b.scalar_like(MIN_SQUARED_LENGTH, u);
+    let squared_floored = b.max(squared, floor);
+    let inverse = b.unary(Unary::InverseSqrt, squared_floored);
+    let unit = b.mul(u, inverse);
+    let length = b.mul(squared, inverse);
     (unit, b.mul(m, length))
 }
 
