@@ -190,6 +190,27 @@ pub fn reread_spirv(words: &[u32], half: bool) -> Result<(), String> {
     Ok(())
 }
 
+/// Whether a sample keeps a scene's declared ranges (all of them hold for
+/// a scene that declares none): the eye-space distance and depth, the
+/// object-space position box and the normal's length (to f32 rounding).
+fn within_ranges(
+    ranges: &lightc::spec::Ranges,
+    eye: [f64; 3],
+    position: [f64; 3],
+    normal: [f64; 3],
+) -> bool {
+    let inside = |r: Option<[f64; 2]>, x: f64| r.is_none_or(|[lo, hi]| lo <= x && x <= hi);
+    let distance = eye.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let length = normal.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let slack = |r: Option<[f64; 2]>| r.map(|[lo, hi]| [lo * (1.0 - 1e-6), hi * (1.0 + 1e-6)]);
+    inside(ranges.eye_distance, distance)
+        && inside(ranges.eye_depth, -eye[2])
+        && inside(slack(ranges.normal_length), length)
+        && ranges.position.is_none_or(|[lo, hi]| {
+            (0..3).all(|k| lo[k] <= position[k] && position[k] <= hi[k])
+        })
+}
+
 /// No node's value is NaN and the colour is finite at each sample, in f32
 /// (and the colour in f64), on both faces.
 ///
@@ -214,6 +235,18 @@ fn finite_at_samples(compiled: &lightc::Compiled) -> Result<(), Finding> {
             eyes.push([x / w, y / w, z / w]);
         }
     }
+    // A scene with declared ranges promises nothing outside them
+    // (`docs/spec-format.md`, "Declared input ranges"): its samples are
+    // the ones inside, with one more straight ahead at a declared depth.
+    let ranges = &scene.ranges;
+    if ranges.any() {
+        let [lo, hi] = match (ranges.eye_depth, ranges.eye_distance) {
+            (Some([a, b]), Some([c, d])) => [a.max(c), b.min(d)],
+            (Some(r), None) | (None, Some(r)) => r,
+            (None, None) => [1.0, 1.0],
+        };
+        eyes.push([0.0, 0.0, -0.5 * (lo + hi)]);
+    }
     let normals: [[f64; 3]; 4] = [
         [0.0, 0.0, 1.0],
         [0.0, 0.0, -1.0],
@@ -228,6 +261,9 @@ fn finite_at_samples(compiled: &lightc::Compiled) -> Result<(), Finding> {
         };
         let u = normals[k % normals.len()];
         let normal: [f64; 3] = std::array::from_fn(|j| (0..3).map(|i| m[j][i] * u[i]).sum());
+        if !within_ranges(ranges, *eye, position, normal) {
+            continue;
+        }
         for face in [Face::Front, Face::Back] {
             let env = lightc::interp::Env {
                 position: position.map(|x| x as f32),
