@@ -186,6 +186,28 @@ pub struct CompileArgs {
     /// folded (the baseline that specialisation is measured against).
     #[arg(long)]
     pub everything_on: bool,
+    /// Whole shaders, or the lighting as WGSL functions with no entry
+    /// points for a renderer's own shaders (WGSL only; docs/abi.md).
+    #[arg(short = 'F', long, value_enum, default_value = "whole")]
+    pub form: FormArg,
+}
+
+/// `--form`.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FormArg {
+    /// A vertex and a fragment entry point.
+    Whole,
+    /// WGSL functions with no entry points.
+    Module,
+}
+
+impl From<FormArg> for lightc::abi::Form {
+    fn from(form: FormArg) -> lightc::abi::Form {
+        match form {
+            FormArg::Whole => lightc::abi::Form::Whole,
+            FormArg::Module => lightc::abi::Form::Module,
+        }
+    }
 }
 
 /// `lightc bindings`.
@@ -199,13 +221,17 @@ pub struct BindingsArgs {
     /// Leave out the wgpu items: the module then needs only bytemuck and glam.
     #[arg(long)]
     pub no_wgpu: bool,
-    /// The shaders to embed, comma-separated (default: all three, or WGSL
-    /// and SPIR-V for `accuracy: Half`).
+    /// The shaders to embed, comma-separated (default: WGSL alone with the
+    /// wgpu items; with --no-wgpu all three, or WGSL and SPIR-V for
+    /// `accuracy: Half`).
     #[arg(short = 't', long = "target", value_enum, value_delimiter = ',')]
     pub targets: Vec<BindingsTarget>,
     /// The GLSL version of the embedded GLSL.
     #[arg(short = 'G', long, default_value = "330", value_parser = parse_glsl_version)]
     pub glsl_version: GlslVersion,
+    /// Bindings for whole shaders, or for the module form's WGSL functions.
+    #[arg(short = 'F', long, value_enum, default_value = "whole")]
+    pub form: FormArg,
 }
 
 /// `lightc validate`.

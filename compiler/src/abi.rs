@@ -25,6 +25,24 @@
 //! Varyings between the stages are internal: `PerVertex` passes the
 //! colour (and the back colour when two-sided), `PerFragment` the
 //! eye-space position and normal, each at the next location from 0.
+//!
+//! The constants are the default ABI. A spec may choose another
+//! (`abi: (...)`): [`Abi`] holds the choices (`choice.rs`), and
+//! [`Interface`] what one compiled scene binds under them
+//! (`interface.rs`), which the lowering, the bindings and the runtime read.
+
+mod choice;
+pub(crate) mod interface;
+
+pub use choice::{
+    Abi, Attribute, AttributeKind, Attributes, Form, IDENTIFIER_ALLOWED, MAX_BINDING, MAX_GROUP,
+    MAX_LOCATION, Slot, TextureBindings, TransformSource, UniformBlock, UserTransforms,
+    VertexFormat, identifier_problem,
+};
+pub use interface::{
+    Interface, ModuleFunction, ModuleInterface, Port, Resource, ResourceKind, Returns,
+    USER_TRANSFORMS_VAR,
+};
 
 use crate::ir::Uniform;
 
@@ -94,8 +112,9 @@ pub const TRANSFORMS_MEMBERS: [(Uniform, u32); 3] = [
     (Uniform::NormalMatrix, 128),
 ];
 
-/// The member index of a uniform in `Transforms`: the three transforms,
-/// then the parameters in order.
+/// The member index of a uniform in `Transforms` under the default ABI:
+/// the three transforms, then the parameters in order
+/// ([`UniformLayout::index_of`] for any layout).
 pub fn member_index(u: Uniform) -> u32 {
     if let Uniform::Param { index, .. } = u {
         return TRANSFORMS_MEMBERS.len() as u32 + u32::from(index);
@@ -114,7 +133,8 @@ pub fn varying_name(location: usize) -> String {
 /// One member of the uniform block.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct UniformMember {
-    /// The member's name in the shader (`model_view`, `lights_0_position`).
+    /// The member's name in the shader (`model_view`, `lights_0_position`),
+    /// after the ABI's member prefix.
     pub name: String,
     /// What it holds.
     pub uniform: Uniform,
@@ -124,24 +144,60 @@ pub struct UniformMember {
     pub size: u32,
 }
 
-/// The uniform block's layout: the transforms, then each runtime parameter.
+/// The uniform block's layout: the transforms (when the block holds
+/// them), then each runtime parameter.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct UniformLayout {
     /// The members in block order.
     pub members: Vec<UniformMember>,
-    /// The block's size in bytes, a multiple of 16.
+    /// The block's size in bytes, a multiple of 16; 0 for a block with no
+    /// members, which the shaders do not declare.
     pub size: u32,
 }
 
-/// Lays out the uniform block for these parameters, by WGSL's rules for
-/// the uniform address space: `f32` aligns to 4, `vec3<f32>` and
-/// `vec4<f32>` to 16 (a `vec3` is 12 bytes, so a following `f32` may sit
-/// in its last 4), and the struct to 16.
+impl UniformLayout {
+    /// The member index of a uniform, when the block holds it.
+    pub fn index_of(&self, uniform: Uniform) -> Option<u32> {
+        self.members
+            .iter()
+            .position(|m| m.uniform == uniform)
+            .map(|i| i as u32)
+    }
+
+    /// Whether the block has no members (and is not declared).
+    pub fn is_empty(&self) -> bool {
+        self.members.is_empty()
+    }
+}
+
+/// Lays out the default ABI's uniform block for these parameters
+/// ([`layout`] with the transforms and no member prefix).
 pub fn uniform_layout(params: &[crate::ir::ParamDecl]) -> UniformLayout {
-    let mut members: Vec<UniformMember> = TRANSFORMS_MEMBERS
+    layout(params, true, "")
+}
+
+/// Lays out a uniform block, by WGSL's rules for the uniform address
+/// space: `f32` aligns to 4, `vec3<f32>` and `vec4<f32>` to 16 (a `vec3`
+/// is 12 bytes, so a following `f32` may sit in its last 4), and the
+/// struct to 16. With `transforms`, the three transforms come first
+/// (176 bytes); every member's name starts with `member_prefix`.
+pub fn layout(
+    params: &[crate::ir::ParamDecl],
+    transforms: bool,
+    member_prefix: &str,
+) -> UniformLayout {
+    let transform_members = if transforms {
+        &TRANSFORMS_MEMBERS[..]
+    } else {
+        &[]
+    };
+    let mut members: Vec<UniformMember> = transform_members
         .iter()
         .map(|&(uniform, offset)| UniformMember {
-            name: uniform.name().expect("transforms are named").into(),
+            name: format!(
+                "{member_prefix}{}",
+                uniform.name().expect("transforms are named")
+            ),
             uniform,
             offset,
             size: if uniform == Uniform::NormalMatrix {
@@ -151,7 +207,7 @@ pub fn uniform_layout(params: &[crate::ir::ParamDecl]) -> UniformLayout {
             },
         })
         .collect();
-    let mut end = TRANSFORMS_SIZE;
+    let mut end = if transforms { TRANSFORMS_SIZE } else { 0 };
     for (index, param) in params.iter().enumerate() {
         let (size, align) = match param.width {
             1 => (4, 4),
@@ -161,7 +217,7 @@ pub fn uniform_layout(params: &[crate::ir::ParamDecl]) -> UniformLayout {
         };
         let offset = end.div_ceil(align) * align;
         members.push(UniformMember {
-            name: param.ident.clone(),
+            name: format!("{member_prefix}{}", param.ident),
             uniform: Uniform::Param {
                 index: index as u16,
                 width: param.width,

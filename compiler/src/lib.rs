@@ -145,6 +145,9 @@ pub struct Options {
     /// How far the shader is specialised to its scene; `Specialize::None`
     /// is the everything-on baseline.
     pub specialize: Specialize,
+    /// Whole shaders (the default), or the lighting as WGSL functions for
+    /// a renderer's own shaders (`docs/abi.md`, "Module form").
+    pub form: abi::Form,
 }
 
 /// Any error lightc reports.
@@ -178,7 +181,7 @@ pub fn compile(scene: &Scene, options: &Options) -> Result<Compiled, Error> {
             specialize: options.specialize,
         },
     );
-    let lowered = lower::lower(&program)?;
+    let lowered = lower::lower_with(&program, &scene.abi, options.form, scene.shading)?;
     Ok(Compiled {
         scene: scene.clone(),
         options: *options,

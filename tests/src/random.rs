@@ -111,6 +111,7 @@ pub fn scene(rng: &mut Rng) -> Scene {
         },
         lights: (0..light_count).map(|_| light(rng)).collect(),
         textures: Default::default(),
+        abi: Default::default(),
         fog: if rng.chance(0.25) {
             Some(fog(rng))
         } else {

@@ -17,6 +17,7 @@ pub fn run(args: CompileArgs) -> anyhow::Result<()> {
             flip_y: args.spirv_flip_y,
         },
         specialize: specialize(args.everything_on),
+        form: args.form.into(),
     };
     let compiled = io::compile(&args.spec, &options)?;
     let output = args.output.as_deref();

@@ -234,8 +234,12 @@ fn check(param: Param, arg: &str, allowed: &str) -> String {
                 Range::Cutoff => format!("!((0.0..=90.0).contains(&{arg}) || {arg} == 180.0)"),
                 Range::NonNegative => format!("!{arg}.is_finite() || {arg} < 0.0"),
                 Range::Any => format!("!{arg}.is_finite()"),
-                Range::Unit | Range::TextureSize => {
-                    unreachable!("no runtime parameter is a texel or a texture size")
+                Range::Unit
+                | Range::TextureSize
+                | Range::Location
+                | Range::Group
+                | Range::Binding => {
+                    unreachable!("no runtime parameter is a texel, a texture size or an ABI number")
                 }
             };
             let (value, stored) = if cutoff {

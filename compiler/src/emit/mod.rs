@@ -28,6 +28,16 @@ pub enum EmitError {
     /// The SPIR-V words could not be read back for disassembly.
     #[error("SPIR-V disassembly: {0}")]
     Disassembly(String),
+    /// The module form is WGSL only.
+    #[error(
+        "the module form is WGSL only: naga's {target} writer writes one entry point's \
+         shader per call and has no module without entry points; allowed: `--target wgsl` \
+         with `--form module`, or whole shaders (`--form whole`) for {target}"
+    )]
+    ModuleForm {
+        /// The target asked for.
+        target: &'static str,
+    },
     /// The scene's accuracy tier cannot be expressed in this target.
     #[error(
         "the `{tier}` accuracy tier cannot be compiled to {target}: {reason}; \
@@ -66,10 +76,10 @@ impl Stage {
         }
     }
 
-    fn naga(self) -> (naga::ShaderStage, &'static str) {
+    fn naga(self) -> naga::ShaderStage {
         match self {
-            Stage::Vertex => (naga::ShaderStage::Vertex, abi::VERTEX_ENTRY),
-            Stage::Fragment => (naga::ShaderStage::Fragment, abi::FRAGMENT_ENTRY),
+            Stage::Vertex => naga::ShaderStage::Vertex,
+            Stage::Fragment => naga::ShaderStage::Fragment,
         }
     }
 }
@@ -151,18 +161,44 @@ pub struct SpirvOptions {
     pub flip_y: bool,
 }
 
-/// WGSL source for both entry points.
+/// WGSL source for both entry points, or, in the module form, the
+/// functions after a header: the `#define_import_path` line when the ABI
+/// names one (naga_oil), and a comment listing each function.
 pub fn wgsl(lowered: &Lowered) -> Result<String, EmitError> {
-    Ok(naga::back::wgsl::write_string(
+    let text = naga::back::wgsl::write_string(
         &lowered.module,
         &lowered.info,
         naga::back::wgsl::WriterFlags::empty(),
-    )?)
+    )?;
+    Ok(match &lowered.interface.module {
+        Some(functions) => module_header(lowered, functions) + &text,
+        None => text,
+    })
+}
+
+/// The module form's header (see [`wgsl`]).
+fn module_header(lowered: &Lowered, functions: &abi::ModuleInterface) -> String {
+    let mut out = String::new();
+    if let Some(path) = &lowered.abi.import_path {
+        out.push_str(&format!("#define_import_path {path}\n\n"));
+    }
+    out.push_str("// lightc's lighting as functions (docs/abi.md, \"Module form\"):\n");
+    for function in &functions.functions {
+        out.push_str(&format!(
+            "//   {}\n",
+            function.signature(functions.colors.as_deref())
+        ));
+    }
+    out.push_str("// Eye-space arguments are in the space of the spec's lights.\n\n");
+    out
 }
 
 /// A SPIR-V 1.0 module holding both entry points.
 pub fn spirv(lowered: &Lowered, options: SpirvOptions) -> Result<Vec<u32>, EmitError> {
     use naga::back::spv::WriterFlags;
+    if lowered.interface.module.is_some() {
+        return Err(EmitError::ModuleForm { target: "SPIR-V" });
+    }
     // `PointSize = 1` in the vertex stage: Vulkan leaves the size of a
     // point undefined when the last pre-rasterisation stage does not write
     // it (without maintenance5), and `lightc validate` draws point lists.
@@ -250,39 +286,20 @@ pub fn glsl(lowered: &Lowered, version: GlslVersion, stage: Stage) -> Result<Str
                       or `accuracy: Exact`, `Fast` or `Approximate` for GLSL",
         });
     }
+    let Some((vertex_entry, fragment_entry)) = &lowered.interface.entry_points else {
+        return Err(EmitError::ModuleForm { target: "GLSL" });
+    };
+    // Uniform buffers and textures each count from 0, groups in order and
+    // bindings in order within each, as wgpu's GL backend numbers them
+    // (`docs/abi.md`); the sampler is folded into each `sampler2D`.
     let mut binding_map = glsl::BindingMap::default();
-    binding_map.insert(
-        naga::ResourceBinding {
-            group: abi::TRANSFORMS_GROUP,
-            binding: abi::TRANSFORMS_BINDING,
-        },
-        0,
-    );
-    // Texture units count textures alone, in binding order, as wgpu's GL
-    // backend numbers them (`docs/abi.md`); the sampler is folded into each
-    // `sampler2D`.
-    let mut images: Vec<u32> = lowered
-        .module
-        .global_variables
-        .iter()
-        .filter(|(_, g)| {
-            matches!(
-                lowered.module.types[g.ty].inner,
-                naga::TypeInner::Image { .. }
-            )
-        })
-        .filter_map(|(_, g)| g.binding.as_ref())
-        .filter(|b| b.group == abi::TEXTURES_GROUP)
-        .map(|b| b.binding)
-        .collect();
-    images.sort_unstable();
-    for (unit, binding) in images.into_iter().enumerate() {
+    for (slot, unit) in lowered.interface.gl_units() {
         binding_map.insert(
             naga::ResourceBinding {
-                group: abi::TEXTURES_GROUP,
-                binding,
+                group: slot.group,
+                binding: slot.binding,
             },
-            unit as u8,
+            unit,
         );
     }
     let options = glsl::Options {
@@ -293,10 +310,13 @@ pub fn glsl(lowered: &Lowered, version: GlslVersion, stage: Stage) -> Result<Str
         binding_map,
         zero_initialize_workgroup_memory: false,
     };
-    let (shader_stage, entry_point) = stage.naga();
+    let entry_point = match stage {
+        Stage::Vertex => vertex_entry,
+        Stage::Fragment => fragment_entry,
+    };
     let pipeline = glsl::PipelineOptions {
-        shader_stage,
-        entry_point: entry_point.into(),
+        shader_stage: stage.naga(),
+        entry_point: entry_point.clone(),
         multiview: None,
     };
     let mut out = String::new();

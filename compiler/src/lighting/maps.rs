@@ -12,8 +12,9 @@ use crate::spec::Scene;
 /// view of their texels.
 pub(super) fn declare_textures(b: &mut Builder, scene: &Scene) -> Maps {
     use crate::abi;
-    // The maps the scene has take dense bindings, in this order (`abi`).
-    let mut binding = abi::FIRST_TEXTURE_BINDING;
+    // The maps the scene has take dense bindings from the ABI's first, in
+    // this order (`abi`).
+    let mut binding = scene.abi.textures.first;
     let mut declare = |texture: Option<&crate::spec::Texture>, name: &str| {
         texture.map(|t| {
             binding += 1;

@@ -1,13 +1,25 @@
 //! The shader interface in naga's terms: the bindings of attributes,
 //! varyings and the colour output, and the declarations of the uniform
-//! block and the textures, as `crate::abi` fixes them.
+//! block, the application's transforms and the textures, as the scene's
+//! [`Abi`] places and names them.
 
 use naga::{Binding, Handle, Interpolation, Module, Sampling, Span, StructMember, TypeInner};
 
-use crate::abi::{
-    SAMPLER_BINDING, SAMPLER_VAR, TEXTURES_GROUP, TRANSFORMS, TRANSFORMS_BINDING, TRANSFORMS_GROUP,
-    TRANSFORMS_VAR, UniformLayout,
-};
+use crate::abi::{Abi, Form, SAMPLER_VAR, Slot, UniformLayout, UserTransforms};
+
+/// The uniform block's names and slot.
+pub(super) struct BlockNames {
+    pub struct_name: String,
+    pub var: String,
+    pub slot: Slot,
+}
+
+fn resource_binding(slot: Slot) -> naga::ResourceBinding {
+    naga::ResourceBinding {
+        group: slot.group,
+        binding: slot.binding,
+    }
+}
 
 /// A perspective-correct varying at `location`.
 pub fn varying_binding(location: u32) -> Binding {
@@ -36,10 +48,11 @@ pub fn color_binding() -> Binding {
     attribute_binding(0)
 }
 
-/// Declares the `Transforms` uniform block with this layout.
+/// Declares the uniform block with this layout.
 pub(super) fn add_uniforms(
     module: &mut Module,
     layout: &UniformLayout,
+    names: &BlockNames,
     type_of: impl Fn(crate::ir::Type) -> Handle<naga::Type>,
 ) -> Handle<naga::GlobalVariable> {
     let members = layout
@@ -54,7 +67,7 @@ pub(super) fn add_uniforms(
         .collect();
     let ty = module.types.insert(
         naga::Type {
-            name: Some(TRANSFORMS.into()),
+            name: Some(names.struct_name.clone()),
             inner: TypeInner::Struct {
                 members,
                 span: layout.size,
@@ -64,12 +77,53 @@ pub(super) fn add_uniforms(
     );
     module.global_variables.append(
         naga::GlobalVariable {
-            name: Some(TRANSFORMS_VAR.into()),
+            name: Some(names.var.clone()),
             space: naga::AddressSpace::Uniform,
-            binding: Some(naga::ResourceBinding {
-                group: TRANSFORMS_GROUP,
-                binding: TRANSFORMS_BINDING,
-            }),
+            binding: Some(resource_binding(names.slot)),
+            ty,
+            init: None,
+            memory_decorations: naga::MemoryDecorations::empty(),
+        },
+        Span::UNDEFINED,
+    )
+}
+
+/// Declares the application's transforms struct: `model_view`,
+/// `projection` and `normal_matrix` under its names, at offsets 0, 64
+/// and 128 (176 bytes), at its slot. `types` are `mat4x4`, `mat4x4` and
+/// `mat3x3` of `f32`.
+pub(super) fn add_user_transforms(
+    module: &mut Module,
+    user: &UserTransforms,
+    types: [Handle<naga::Type>; 3],
+) -> Handle<naga::GlobalVariable> {
+    let members = user
+        .members()
+        .into_iter()
+        .zip(types)
+        .zip(crate::abi::TRANSFORMS_MEMBERS)
+        .map(|((name, ty), (_, offset))| StructMember {
+            name: Some(name.into()),
+            ty,
+            binding: None,
+            offset,
+        })
+        .collect();
+    let ty = module.types.insert(
+        naga::Type {
+            name: Some(user.struct_name.clone()),
+            inner: TypeInner::Struct {
+                members,
+                span: crate::abi::TRANSFORMS_SIZE,
+            },
+        },
+        Span::UNDEFINED,
+    );
+    module.global_variables.append(
+        naga::GlobalVariable {
+            name: Some(crate::abi::USER_TRANSFORMS_VAR.into()),
+            space: naga::AddressSpace::Uniform,
+            binding: Some(resource_binding(user.slot)),
             ty,
             init: None,
             memory_decorations: naga::MemoryDecorations::empty(),
@@ -84,6 +138,8 @@ pub(super) fn add_uniforms(
 pub(super) fn add_textures(
     module: &mut Module,
     textures: &[crate::ir::Texture],
+    abi: &Abi,
+    form: Form,
 ) -> Option<(
     Handle<naga::GlobalVariable>,
     Vec<Handle<naga::GlobalVariable>>,
@@ -91,18 +147,16 @@ pub(super) fn add_textures(
     if textures.is_empty() {
         return None;
     }
+    let group = abi.textures.group;
     let resource = |module: &mut Module, name: &str, binding: u32, inner: TypeInner| {
         let ty = module
             .types
             .insert(naga::Type { name: None, inner }, Span::UNDEFINED);
         module.global_variables.append(
             naga::GlobalVariable {
-                name: Some(name.into()),
+                name: Some(abi.global_name(form, name)),
                 space: naga::AddressSpace::Handle,
-                binding: Some(naga::ResourceBinding {
-                    group: TEXTURES_GROUP,
-                    binding,
-                }),
+                binding: Some(naga::ResourceBinding { group, binding }),
                 ty,
                 init: None,
                 memory_decorations: naga::MemoryDecorations::empty(),
@@ -113,7 +167,7 @@ pub(super) fn add_textures(
     let sampler = resource(
         module,
         SAMPLER_VAR,
-        SAMPLER_BINDING,
+        abi.textures.sampler,
         TypeInner::Sampler { comparison: false },
     );
     let images = textures

@@ -10,6 +10,14 @@
 //! them.
 //!
 //! The shader ABI (documented in `docs/abi.md`) is [`crate::abi`]; `interface.rs` declares it in naga's terms.
+//! The scene's [`Abi`] chooses the locations, formats, slots and names;
+//! the default is lightc's ABI before it could be chosen, byte for byte.
+//!
+//! The module form (`module.rs`) lowers the same program as functions
+//! with no entry points: the DAG is cut where the transforms end (the
+//! eye-space position and normal) or at the varyings, and each function
+//! is the part downstream of its cut, so it computes exactly what the
+//! whole shaders compute from the same eye-space values.
 //!
 //! A program with `f16` nodes (the `Half` tier) gets naga's `f16` types,
 //! literals and `As` conversions, and is validated with
@@ -19,13 +27,14 @@
 //! `f16` nodes is lowered exactly as before the tier existed.
 
 mod interface;
+mod module;
 
 use naga::{
     Binding, BuiltIn, Expression, Function, FunctionArgument, FunctionResult, Handle, Literal,
     MathFunction, Module, Span, Statement, StructMember, TypeInner, VectorSize, proc::Emitter,
 };
 
-use crate::abi;
+use crate::abi::{self, Abi, AttributeKind, Form, Interface};
 use crate::ir::{self, Binary, Builtin, Const, Expr, Input, Program, Stage, Unary};
 
 /// A lowering failure: the IR broke an invariant, or naga rejected the module.
@@ -37,6 +46,10 @@ pub enum LowerError {
     /// naga's validator rejected the lowered module (a lightc bug).
     #[error("naga rejected the lowered module: {0}")]
     Validation(String),
+    /// The program cannot be cut into the module form's functions (a
+    /// lightc bug: a function would need the transforms or the attributes).
+    #[error("cannot lower the module form: {0}")]
+    Module(String),
 }
 
 /// A lowered module and the validator's analysis, which every backend needs.
@@ -46,18 +59,63 @@ pub struct Lowered {
     pub module: Module,
     /// `naga::valid::Validator::validate`'s result for it.
     pub info: naga::valid::ModuleInfo,
-    /// The uniform block's layout.
+    /// The uniform block's layout (no members when the shaders declare no
+    /// block).
     pub layout: abi::UniformLayout,
     /// Whether the module computes in `f16` (the `Half` tier), which GLSL
     /// output cannot express.
     pub half: bool,
+    /// What the shaders bind, under the scene's ABI.
+    pub interface: Interface,
+    /// The ABI it was lowered with.
+    pub abi: Abi,
 }
 
-/// Lowers a verified program and validates the result with naga.
+/// Whether naga's WGSL writer would rename `name` for being a WGSL
+/// keyword, reserved word or built-in name (naga's own lists), which the
+/// spec's ABI checks refuse.
+pub fn reserved_in_wgsl(name: &str) -> bool {
+    naga::keywords::wgsl::RESERVED.contains(&name)
+        || naga::keywords::wgsl::BUILTIN_IDENTIFIERS.contains(&name)
+}
+
+/// The uniform block's layout for `program` in `form` under `abi`: the
+/// transforms first when the block holds them (whole shaders with
+/// `transforms: Block`), then the parameters.
+pub fn layout_for(program: &Program, abi: &Abi, form: Form) -> abi::UniformLayout {
+    let transforms = form == Form::Whole && abi.transforms_in_block();
+    abi::layout(&program.params, transforms, &abi.uniforms.member_prefix)
+}
+
+/// Lowers a verified program with lightc's default ABI, as whole shaders.
 pub fn lower(program: &Program) -> Result<Lowered, LowerError> {
+    lower_with(
+        program,
+        &Abi::default(),
+        Form::Whole,
+        crate::Shading::default(),
+    )
+}
+
+/// Lowers a verified program in `form` under `abi` and validates the
+/// result with naga. `shading` is the frequency the program was built
+/// for, which the module form's functions follow.
+pub fn lower_with(
+    program: &Program,
+    abi: &Abi,
+    form: Form,
+    shading: crate::Shading,
+) -> Result<Lowered, LowerError> {
     program.verify()?;
     let half = program.nodes.iter().any(|node| node.ty.is_half());
-    let module = build_module(program, half);
+    let layout = layout_for(program, abi, form);
+    let (module, functions) = match form {
+        Form::Whole => (build_module(program, half, abi, &layout), None),
+        Form::Module => {
+            let (module, functions) = module::build(program, half, abi, &layout, shading)?;
+            (module, Some(functions))
+        }
+    };
     let capabilities = if half {
         naga::valid::Capabilities::SHADER_FLOAT16
     } else {
@@ -68,12 +126,14 @@ pub fn lower(program: &Program) -> Result<Lowered, LowerError> {
     let info = validator
         .validate(&module)
         .map_err(|e| LowerError::Validation(format!("{:?}", e.into_inner())))?;
-    let layout = abi::uniform_layout(&program.params);
+    let interface = Interface::new(abi, form, program, &layout, functions);
     Ok(Lowered {
         module,
         info,
         layout,
         half,
+        interface,
+        abi: abi.clone(),
     })
 }
 
@@ -153,12 +213,53 @@ fn vector_size(n: usize) -> VectorSize {
     }
 }
 
-fn build_module(program: &Program, half: bool) -> Module {
+/// The module's globals: the uniform block, the application's
+/// transforms and the textures, as the ABI places them.
+struct Globals {
+    uniforms: Option<Handle<naga::GlobalVariable>>,
+    transforms: Option<Handle<naga::GlobalVariable>>,
+    textures: Option<(
+        Handle<naga::GlobalVariable>,
+        Vec<Handle<naga::GlobalVariable>>,
+    )>,
+}
+
+fn declare_globals(
+    module: &mut Module,
+    types: &Types,
+    program: &Program,
+    abi: &Abi,
+    form: Form,
+    layout: &abi::UniformLayout,
+) -> Globals {
+    let uniforms = (!layout.is_empty()).then(|| {
+        let names = interface::BlockNames {
+            struct_name: abi.uniform_struct(form),
+            var: abi.uniforms_var(form),
+            slot: abi.uniforms.slot,
+        };
+        interface::add_uniforms(module, layout, &names, |ty| types.of(ty))
+    });
+    let transforms = match (form, abi.user_transforms()) {
+        (Form::Whole, Some(user)) => Some(interface::add_user_transforms(
+            module,
+            user,
+            [types.mat4, types.mat4, types.mat3],
+        )),
+        _ => None,
+    };
+    let textures = interface::add_textures(module, &program.textures, abi, form);
+    Globals {
+        uniforms,
+        transforms,
+        textures,
+    }
+}
+
+fn build_module(program: &Program, half: bool, abi: &Abi, layout: &abi::UniformLayout) -> Module {
     let mut module = Module::default();
     let types = Types::new(&mut module, half);
-    let layout = abi::uniform_layout(&program.params);
-    let transforms = interface::add_uniforms(&mut module, &layout, |ty| types.of(ty));
-    let textures = interface::add_textures(&mut module, &program.textures);
+    let globals = declare_globals(&mut module, &types, program, abi, Form::Whole, layout);
     let stages = program.stages();
     let varyings = program.varyings();
     let uses_facing = program.uses(&Expr::Builtin(Builtin::FrontFacing));
@@ -200,35 +301,26 @@ fn build_module(program: &Program, half: bool) -> Module {
     );
 
     // Vertex entry point.
-    let mut vs = FunctionLowerer::new(program, &stages, &types, transforms, textures.clone());
-    vs.function.arguments = vec![
-        FunctionArgument {
-            name: Some(abi::POSITION.into()),
-            ty: types.vectors[1],
-            binding: Some(interface::attribute_binding(abi::POSITION_LOCATION)),
-        },
-        FunctionArgument {
-            name: Some(abi::NORMAL.into()),
-            ty: types.vectors[1],
-            binding: Some(interface::attribute_binding(abi::NORMAL_LOCATION)),
-        },
-    ];
+    let mut vs = FunctionLowerer::new(program, &stages, &types, layout, &globals);
+    let attribute = |vs: &mut FunctionLowerer<'_>, kind: AttributeKind| {
+        let choice = abi.attributes.get(kind);
+        let index = vs.function.arguments.len() as u32;
+        vs.function.arguments.push(FunctionArgument {
+            name: Some(kind.name().into()),
+            ty: types.vectors[usize::from(choice.format.components()) - 2],
+            binding: Some(interface::attribute_binding(choice.location)),
+        });
+        vs.attributes
+            .push((kind, index, choice.format.components()));
+    };
+    attribute(&mut vs, AttributeKind::Position);
+    attribute(&mut vs, AttributeKind::Normal);
     // Textured scenes only: one vertex layout still serves every untextured spec.
     if program.uses(&Expr::Input(Input::TexCoord)) {
-        vs.texcoord = Some(vs.function.arguments.len() as u32);
-        vs.function.arguments.push(FunctionArgument {
-            name: Some(abi::TEXCOORD.into()),
-            ty: types.vectors[0],
-            binding: Some(interface::attribute_binding(abi::TEXCOORD_LOCATION)),
-        });
+        attribute(&mut vs, AttributeKind::TexCoord);
     }
     if program.uses(&Expr::Input(Input::Tangent)) {
-        vs.tangent = Some(vs.function.arguments.len() as u32);
-        vs.function.arguments.push(FunctionArgument {
-            name: Some(abi::TANGENT.into()),
-            ty: types.vectors[2],
-            binding: Some(interface::attribute_binding(abi::TANGENT_LOCATION)),
-        });
+        attribute(&mut vs, AttributeKind::Tangent);
     }
     let mut roots = vec![program.position];
     roots.extend(varyings.iter().map(|&v| match program.node(v).expr {
@@ -252,7 +344,7 @@ fn build_module(program: &Program, half: bool) -> Module {
     );
 
     // Fragment entry point: each varying, then front_facing when used.
-    let mut fs = FunctionLowerer::new(program, &stages, &types, transforms, textures);
+    let mut fs = FunctionLowerer::new(program, &stages, &types, layout, &globals);
     for (location, &v) in varyings.iter().enumerate() {
         let index = fs.function.arguments.len() as u32;
         fs.function.arguments.push(FunctionArgument {
@@ -283,15 +375,15 @@ fn build_module(program: &Program, half: bool) -> Module {
     );
 
     for (name, stage, function) in [
-        (abi::VERTEX_ENTRY, naga::ShaderStage::Vertex, vs_function),
+        (&abi.vertex_entry, naga::ShaderStage::Vertex, vs_function),
         (
-            abi::FRAGMENT_ENTRY,
+            &abi.fragment_entry,
             naga::ShaderStage::Fragment,
             fs_function,
         ),
     ] {
         module.entry_points.push(naga::EntryPoint {
-            name: name.into(),
+            name: name.clone(),
             stage,
             early_depth_test: None,
             workgroup_size: [0; 3],
@@ -310,20 +402,17 @@ struct FunctionLowerer<'a> {
     program: &'a Program,
     stages: &'a [Stage],
     types: &'a Types,
-    transforms: Handle<naga::GlobalVariable>,
+    layout: &'a abi::UniformLayout,
+    globals: &'a Globals,
     function: Function,
     emitter: Emitter,
     values: Vec<Option<Handle<Expression>>>,
     facing: Option<u32>,
-    /// The texture-coordinate and tangent arguments' indices, when declared.
-    texcoord: Option<u32>,
-    tangent: Option<u32>,
+    /// Each declared attribute, its argument's index and its width.
+    attributes: Vec<(AttributeKind, u32, u8)>,
+    /// The uniform block's and the transforms' global expressions, once used.
     global: Option<Handle<Expression>>,
-    /// The sampler and the textures' globals, for a textured program.
-    textures: Option<(
-        Handle<naga::GlobalVariable>,
-        Vec<Handle<naga::GlobalVariable>>,
-    )>,
+    transforms: Option<Handle<Expression>>,
 }
 
 impl<'a> FunctionLowerer<'a> {
@@ -331,11 +420,8 @@ impl<'a> FunctionLowerer<'a> {
         program: &'a Program,
         stages: &'a [Stage],
         types: &'a Types,
-        transforms: Handle<naga::GlobalVariable>,
-        textures: Option<(
-            Handle<naga::GlobalVariable>,
-            Vec<Handle<naga::GlobalVariable>>,
-        )>,
+        layout: &'a abi::UniformLayout,
+        globals: &'a Globals,
     ) -> Self {
         let function = Function::default();
         let mut emitter = Emitter::default();
@@ -344,16 +430,83 @@ impl<'a> FunctionLowerer<'a> {
             program,
             stages,
             types,
-            transforms,
+            layout,
+            globals,
             function,
             emitter,
             values: vec![None; program.nodes.len()],
             facing: None,
-            texcoord: None,
-            tangent: None,
+            attributes: Vec::new(),
             global: None,
-            textures,
+            transforms: None,
         }
+    }
+
+    /// The value of an attribute: its argument, or that argument's first
+    /// components when the format is wider than the lighting reads.
+    fn attribute(&mut self, input: Input) -> Handle<Expression> {
+        let kind = match input {
+            Input::Position => AttributeKind::Position,
+            Input::Normal => AttributeKind::Normal,
+            Input::TexCoord => AttributeKind::TexCoord,
+            Input::Tangent => AttributeKind::Tangent,
+        };
+        let &(_, index, width) = self
+            .attributes
+            .iter()
+            .find(|(k, _, _)| *k == kind)
+            .expect("the attribute is declared");
+        let argument = self.pre_emitted(Expression::FunctionArgument(index));
+        let needed = kind.components();
+        if width == needed {
+            return argument;
+        }
+        let mut pattern = [naga::SwizzleComponent::X; 4];
+        pattern[..usize::from(needed)]
+            .copy_from_slice(&naga::SwizzleComponent::XYZW[..usize::from(needed)]);
+        self.emitted(Expression::Swizzle {
+            size: vector_size(usize::from(needed)),
+            vector: argument,
+            pattern,
+        })
+    }
+
+    /// The expression of a uniform: a member of lightc's block, or of the
+    /// application's transforms struct.
+    fn uniform(&mut self, u: ir::Uniform) -> Handle<Expression> {
+        let (base, index) = match (self.layout.index_of(u), self.globals.transforms) {
+            (Some(index), _) => {
+                let global = self.globals.uniforms.expect("the block is declared");
+                let base = match self.global {
+                    Some(g) => g,
+                    None => {
+                        let g = self.pre_emitted(Expression::GlobalVariable(global));
+                        self.global = Some(g);
+                        g
+                    }
+                };
+                (base, index)
+            }
+            (None, Some(global)) => {
+                let base = match self.transforms {
+                    Some(g) => g,
+                    None => {
+                        let g = self.pre_emitted(Expression::GlobalVariable(global));
+                        self.transforms = Some(g);
+                        g
+                    }
+                };
+                let index = abi::TRANSFORMS_MEMBERS
+                    .iter()
+                    .position(|&(m, _)| m == u)
+                    .expect("only transforms live outside the block")
+                    as u32;
+                (base, index)
+            }
+            (None, None) => unreachable!("the module form's cut keeps the transforms out"),
+        };
+        let pointer = self.emitted(Expression::AccessIndex { base, index });
+        self.emitted(Expression::Load { pointer })
     }
 
     fn value(&self, h: ir::Handle) -> Handle<Expression> {
@@ -408,6 +561,15 @@ impl<'a> FunctionLowerer<'a> {
         }
     }
 
+    /// `vec4<f32>(0)`.
+    fn zero_vec4(&mut self) -> Handle<Expression> {
+        let zero = self.pre_emitted(Expression::Literal(Literal::F32(0.0)));
+        self.emitted(Expression::Splat {
+            size: VectorSize::Quad,
+            value: zero,
+        })
+    }
+
     fn literal(&mut self, c: Const) -> Handle<Expression> {
         // An f16 literal is the f64 value rounded to f16 directly (not
         // through f32), as the interpreter's `Real::of_half` rounds it;
@@ -451,19 +613,10 @@ impl<'a> FunctionLowerer<'a> {
         let v = |i: ir::Handle| self.values[i.index()].expect("operand lowered first");
         match node.expr {
             Expr::Const(c) => self.literal(c),
-            Expr::Input(Input::Position) => self.pre_emitted(Expression::FunctionArgument(0)),
-            Expr::Input(Input::Normal) => self.pre_emitted(Expression::FunctionArgument(1)),
-            Expr::Input(Input::TexCoord) => {
-                let index = self.texcoord.expect("texcoord argument declared");
-                self.pre_emitted(Expression::FunctionArgument(index))
-            }
-            Expr::Input(Input::Tangent) => {
-                let index = self.tangent.expect("tangent argument declared");
-                self.pre_emitted(Expression::FunctionArgument(index))
-            }
+            Expr::Input(input) => self.attribute(input),
             Expr::Sample { texture, coord } => {
                 let coordinate = v(coord);
-                let (sampler, images) = self.textures.clone().expect("textures declared");
+                let (sampler, images) = self.globals.textures.clone().expect("textures declared");
                 let image = self.pre_emitted(Expression::GlobalVariable(images[texture as usize]));
                 let sampler = self.pre_emitted(Expression::GlobalVariable(sampler));
                 // Level 0 explicitly: the textures have one level, and an
@@ -484,21 +637,7 @@ impl<'a> FunctionLowerer<'a> {
                 let index = self.facing.expect("front_facing argument declared");
                 self.pre_emitted(Expression::FunctionArgument(index))
             }
-            Expr::Uniform(u) => {
-                let global = match self.global {
-                    Some(g) => g,
-                    None => {
-                        let g = self.pre_emitted(Expression::GlobalVariable(self.transforms));
-                        self.global = Some(g);
-                        g
-                    }
-                };
-                let pointer = self.emitted(Expression::AccessIndex {
-                    base: global,
-                    index: abi::member_index(u),
-                });
-                self.emitted(Expression::Load { pointer })
-            }
+            Expr::Uniform(u) => self.uniform(u),
             Expr::Varying(_) => unreachable!("varyings are bound as fragment arguments"),
             Expr::Compose(ref parts) => {
                 let components = parts.iter().map(|&p| v(p)).collect();

@@ -1,4 +1,8 @@
 //! The value checks every [`Scene`] passes: OpenGL's `GL_INVALID_VALUE` rules and ours.
+//!
+//! The ABI's checks (`abi: (...)`) are in `check/abi.rs`.
+
+mod abi;
 
 use std::ops::Range;
 
@@ -56,6 +60,15 @@ pub(crate) struct Source<'a> {
 ///    inside the sum, per fragment). A scene has at most one of a normal
 ///    map and a bump map (each replaces the normal), and a finite
 ///    `bump_scale`.
+/// 8. The ABI (`abi`, `docs/abi.md`): every name is one naga's WGSL
+///    writer keeps as written (ASCII, starting with a letter, ending with
+///    a letter, no `__`, not a WGSL keyword) and no other module-scope
+///    name of either form takes; locations, groups and bindings are in
+///    WebGPU's guaranteed limits; each attribute's format has the
+///    components the lighting reads; no two attributes the vertex stage
+///    declares share a location, and no two resources the shaders declare
+///    (the uniform block, the transforms struct, the sampler, the maps)
+///    share a group and binding.
 pub fn check(scene: &Scene) -> Result<(), SpecError> {
     check_source(scene, None)
 }
@@ -84,7 +97,8 @@ pub(crate) fn check_source(scene: &Scene, source: Option<&Source<'_>>) -> Result
     checker.model_view(&scene.model_view)?;
     checker.textures(scene)?;
     checker.light_shapes(scene)?;
-    checker.light_directions(scene)
+    checker.light_directions(scene)?;
+    checker.abi(scene)
 }
 
 struct Checker<'a> {

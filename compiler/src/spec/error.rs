@@ -62,6 +62,14 @@ pub enum SpecErrorKind {
     /// A cube map without exactly six faces, or with faces that are not
     /// squares of one size.
     CubeFaces,
+    /// An ABI name that naga's WGSL writer would not keep as written, or
+    /// a WGSL keyword.
+    InvalidName,
+    /// Two ABI choices that collide: two attributes at one location, two
+    /// resources at one binding, two globals of one name.
+    AbiCollision,
+    /// A vertex format with fewer components than its attribute has.
+    WrongFormat,
 }
 
 /// The source line shown under a diagnostic, and where the caret goes on it.

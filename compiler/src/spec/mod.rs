@@ -16,7 +16,10 @@ pub use check::check;
 pub use error::{SpecError, SpecErrorKind};
 pub use param::{LightField, MaterialField, Param, Side};
 pub use parse::{load, parse};
-pub use raw::{RawFog, RawLight, RawMaterial, RawScene, RawTextures};
+pub use raw::{
+    RawAbi, RawAttribute, RawAttributes, RawEntryPoints, RawFog, RawLight, RawMaterial, RawScene,
+    RawTextureBindings, RawTextures, RawTransforms, RawUniforms,
+};
 
 /// How often the lighting equation is evaluated.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Deserialize)]
@@ -308,6 +311,8 @@ pub struct Scene {
     pub fog: Option<Fog>,
     /// The texture maps; none by default.
     pub textures: Textures,
+    /// The shader ABI (`abi: (...)`); lightc's own by default.
+    pub abi: crate::abi::Abi,
 }
 
 /// How the fog factor `f` falls with the eye-space distance `c` (GL 2.1 §3.10).
@@ -395,6 +400,31 @@ impl Default for Textures {
 }
 
 impl Textures {
+    /// Whether the shaders read the texture coordinate: a diffuse,
+    /// specular, normal or bump map (an environment map alone does not).
+    pub fn uses_texcoord(&self) -> bool {
+        self.diffuse.is_some() || self.specular.is_some() || self.uses_tangent()
+    }
+
+    /// Whether the shaders read the tangent: a normal or bump map.
+    pub fn uses_tangent(&self) -> bool {
+        self.normal.is_some() || self.bump.is_some()
+    }
+
+    /// How many maps the scene has, the environment included.
+    pub fn count(&self) -> u32 {
+        [
+            self.diffuse.is_some(),
+            self.specular.is_some(),
+            self.normal.is_some(),
+            self.bump.is_some(),
+            self.environment.is_some(),
+        ]
+        .into_iter()
+        .map(u32::from)
+        .sum()
+    }
+
     /// Whether the scene has any map.
     pub fn any(&self) -> bool {
         self.diffuse.is_some()
@@ -536,6 +566,7 @@ impl Default for Scene {
             dynamic: Vec::new(),
             fog: None,
             textures: Textures::default(),
+            abi: crate::abi::Abi::default(),
         }
     }
 }

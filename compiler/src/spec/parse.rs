@@ -8,7 +8,7 @@ use ron::error::{Error as RonError, SpannedError};
 use super::check::{self, Source};
 use super::error::{SpecError, SpecErrorKind as Kind};
 use super::locate::{self, Locations, Token, TokenKind};
-use super::raw::{RawFog, RawLight, RawMaterial, RawScene};
+use super::raw::{RawAbi, RawFog, RawLight, RawMaterial, RawScene, RawTransforms};
 use super::schema::{self, Shape};
 use super::{Fog, Light, Material, Param, Scene};
 
@@ -101,6 +101,7 @@ fn resolve(raw: RawScene) -> Scene {
                 environment: t.environment,
                 reflectivity: t.reflectivity.unwrap_or([1.0; 4]),
             }),
+        abi: raw.abi.map_or_else(Default::default, abi),
         lights: match raw.lights {
             Some(lights) => lights
                 .into_iter()
@@ -122,6 +123,68 @@ fn fog(raw: RawFog) -> Fog {
         end: raw.end.unwrap_or(defaults.end),
         color: raw.color.unwrap_or(defaults.color),
     }
+}
+
+/// Applies the default ABI's choices to every field that was left out.
+fn abi(raw: RawAbi) -> crate::abi::Abi {
+    use crate::abi::{AttributeKind, Slot, TransformSource, UserTransforms};
+    let mut abi = crate::abi::Abi::default();
+    if let Some(prefix) = raw.prefix {
+        abi.prefix = prefix;
+    }
+    abi.import_path = raw.import_path;
+    if let Some(entry_points) = raw.entry_points {
+        if let Some(vertex) = entry_points.vertex {
+            abi.vertex_entry = vertex;
+        }
+        if let Some(fragment) = entry_points.fragment {
+            abi.fragment_entry = fragment;
+        }
+    }
+    if let Some(attributes) = raw.attributes {
+        for (kind, raw) in [
+            (AttributeKind::Position, attributes.position),
+            (AttributeKind::Normal, attributes.normal),
+            (AttributeKind::TexCoord, attributes.texcoord),
+            (AttributeKind::Tangent, attributes.tangent),
+        ] {
+            let Some(raw) = raw else { continue };
+            let attribute = abi.attributes.get_mut(kind);
+            attribute.location = raw.location.unwrap_or(attribute.location);
+            attribute.format = raw.format.unwrap_or(attribute.format);
+        }
+    }
+    if let Some(uniforms) = raw.uniforms {
+        let block = &mut abi.uniforms;
+        block.slot.group = uniforms.group.unwrap_or(block.slot.group);
+        block.slot.binding = uniforms.binding.unwrap_or(block.slot.binding);
+        block.struct_name = uniforms.struct_name;
+        block.member_prefix = uniforms.member_prefix.unwrap_or_default();
+    }
+    if let Some(textures) = raw.textures {
+        let t = &mut abi.textures;
+        t.group = textures.group.unwrap_or(t.group);
+        t.sampler = textures.sampler.unwrap_or(t.sampler);
+        t.first = textures.first_binding.unwrap_or(t.first);
+    }
+    abi.transforms = match raw.transforms {
+        None | Some(RawTransforms::Block) => TransformSource::Block,
+        Some(RawTransforms::User {
+            group,
+            binding,
+            struct_name,
+            model_view,
+            projection,
+            normal_matrix,
+        }) => TransformSource::User(UserTransforms {
+            slot: Slot { group, binding },
+            struct_name,
+            model_view: model_view.unwrap_or_else(|| "model_view".into()),
+            projection: projection.unwrap_or_else(|| "projection".into()),
+            normal_matrix: normal_matrix.unwrap_or_else(|| "normal_matrix".into()),
+        }),
+    };
+    abi
 }
 
 /// Turns the `dynamic` paths into parameters, sorted and without repeats.
@@ -787,6 +850,16 @@ mod tests {
                 "Scene(textures: (diffuse: Texels(zzz: 1)))",
                 "textures.diffuse",
             ),
+            ("Scene(abi: (zzz: 1))", "abi"),
+            ("Scene(abi: (entry_points: (zzz: 1)))", "abi.entry_points"),
+            ("Scene(abi: (attributes: (zzz: 1)))", "abi.attributes"),
+            (
+                "Scene(abi: (attributes: (normal: (zzz: 1))))",
+                "abi.attributes.normal",
+            ),
+            ("Scene(abi: (uniforms: (zzz: 1)))", "abi.uniforms"),
+            ("Scene(abi: (textures: (zzz: 1)))", "abi.textures"),
+            ("Scene(abi: (transforms: User(zzz: 1)))", "abi.transforms"),
         ] {
             let err = options.from_str::<RawScene>(text).err();
             let Some(RonError::NoSuchStructField { expected, .. }) = err.map(|err| err.code) else {

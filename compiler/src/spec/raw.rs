@@ -39,6 +39,111 @@ pub struct RawScene {
     pub fog: Option<RawFog>,
     /// The texture maps.
     pub textures: Option<RawTextures>,
+    /// The shader ABI's choices.
+    pub abi: Option<RawAbi>,
+}
+
+/// The ABI's choices as written (`abi: (...)`; `docs/abi.md`).
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(rename = "Abi", deny_unknown_fields)]
+pub struct RawAbi {
+    /// The module form's prefix.
+    pub prefix: Option<String>,
+    /// The module form's `#define_import_path`.
+    pub import_path: Option<String>,
+    /// The entry points' names.
+    pub entry_points: Option<RawEntryPoints>,
+    /// The vertex attributes.
+    pub attributes: Option<RawAttributes>,
+    /// lightc's uniform block.
+    pub uniforms: Option<RawUniforms>,
+    /// The sampler and the texture maps.
+    pub textures: Option<RawTextureBindings>,
+    /// `Block`, or `User(...)`.
+    pub transforms: Option<RawTransforms>,
+}
+
+/// The entry points' names as written.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(rename = "EntryPoints", deny_unknown_fields)]
+pub struct RawEntryPoints {
+    /// The vertex entry point.
+    pub vertex: Option<String>,
+    /// The fragment entry point.
+    pub fragment: Option<String>,
+}
+
+/// The vertex attributes as written.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(rename = "Attributes", deny_unknown_fields)]
+pub struct RawAttributes {
+    /// The position.
+    pub position: Option<RawAttribute>,
+    /// The normal.
+    pub normal: Option<RawAttribute>,
+    /// The texture coordinate.
+    pub texcoord: Option<RawAttribute>,
+    /// The tangent.
+    pub tangent: Option<RawAttribute>,
+}
+
+/// One attribute as written.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(rename = "Attribute", deny_unknown_fields)]
+pub struct RawAttribute {
+    /// The shader location.
+    pub location: Option<u32>,
+    /// The buffer format.
+    pub format: Option<crate::abi::VertexFormat>,
+}
+
+/// lightc's uniform block as written.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(rename = "Uniforms", deny_unknown_fields)]
+pub struct RawUniforms {
+    /// The bind group.
+    pub group: Option<u32>,
+    /// The binding.
+    pub binding: Option<u32>,
+    /// The struct's name.
+    pub struct_name: Option<String>,
+    /// The prefix of every member's name.
+    pub member_prefix: Option<String>,
+}
+
+/// The texture bindings as written.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(rename = "TextureBindings", deny_unknown_fields)]
+pub struct RawTextureBindings {
+    /// The bind group.
+    pub group: Option<u32>,
+    /// The sampler's binding.
+    pub sampler: Option<u32>,
+    /// The first map's binding.
+    pub first_binding: Option<u32>,
+}
+
+/// Where the transforms come from, as written.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum RawTransforms {
+    /// lightc's uniform block.
+    Block,
+    /// The application's struct.
+    User {
+        /// Its bind group.
+        group: u32,
+        /// Its binding.
+        binding: u32,
+        /// Its name.
+        struct_name: String,
+        /// The model-view member's name.
+        model_view: Option<String>,
+        /// The projection member's name.
+        projection: Option<String>,
+        /// The normal matrix member's name.
+        normal_matrix: Option<String>,
+    },
 }
 
 /// Fog as written.

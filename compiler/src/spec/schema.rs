@@ -58,6 +58,28 @@ pub(crate) enum Shape {
     Environment,
     /// A cube map's six faces.
     Faces,
+    /// `abi`: the shader ABI's choices.
+    Abi,
+    /// `abi.entry_points`.
+    EntryPoints,
+    /// `abi.attributes`.
+    Attributes,
+    /// One of `abi.attributes`.
+    Attribute,
+    /// An attribute's `format`.
+    Format,
+    /// `abi.uniforms`.
+    UniformBlock,
+    /// `abi.textures`.
+    TextureBindings,
+    /// `abi.transforms`: `Block` or `User(...)`.
+    Transforms,
+    /// A name the shaders use: an entry point, a struct, a member.
+    Name,
+    /// `abi.uniforms.member_prefix`.
+    MemberPrefix,
+    /// `abi.import_path`: a naga_oil module path.
+    ImportPath,
     /// One number; `range` says which values are allowed.
     Number { range: Range },
 }
@@ -77,6 +99,12 @@ pub(crate) enum Range {
     Unit,
     /// A texture's width or height: a power of two from 1 to `MAX_TEXTURE_SIZE`.
     TextureSize,
+    /// A vertex location: 0 to `abi::MAX_LOCATION`.
+    Location,
+    /// A bind group: 0 to `abi::MAX_GROUP`.
+    Group,
+    /// A binding: 0 to `abi::MAX_BINDING`.
+    Binding,
 }
 
 impl Range {
@@ -89,6 +117,13 @@ impl Range {
             Range::NonNegative => "0 or more",
             Range::Unit => "0 to 1 inclusive",
             Range::TextureSize => "a power of two from 1 to 256 (MAX_TEXTURE_SIZE)",
+            Range::Location => {
+                "a whole number from 0 to 15 (WebGPU guarantees 16 vertex attributes)"
+            }
+            Range::Group => "a whole number from 0 to 3 (WebGPU guarantees 4 bind groups)",
+            Range::Binding => {
+                "a whole number from 0 to 999 (WebGPU guarantees 1000 bindings per bind group)"
+            }
         }
     }
 
@@ -105,8 +140,16 @@ impl Range {
                     && (value as u32).is_power_of_two()
                     && value.fract() == 0.0
             }
+            Range::Location => whole(value, crate::abi::MAX_LOCATION),
+            Range::Group => whole(value, crate::abi::MAX_GROUP),
+            Range::Binding => whole(value, crate::abi::MAX_BINDING),
         }
     }
+}
+
+/// Whether `value` is a whole number from 0 to `max`.
+fn whole(value: f64, max: u32) -> bool {
+    (0.0..=f64::from(max)).contains(&value) && value.fract() == 0.0
 }
 
 impl Shape {
@@ -151,6 +194,17 @@ impl Shape {
             Shape::Texels => "a list of texel colours",
             Shape::Environment => "an environment map",
             Shape::Faces => "a list of cube faces",
+            Shape::Abi => "a shader ABI",
+            Shape::EntryPoints => "entry point names",
+            Shape::Attributes => "a set of vertex attributes",
+            Shape::Attribute => "a vertex attribute",
+            Shape::Format => "a vertex format",
+            Shape::UniformBlock => "a uniform block",
+            Shape::TextureBindings => "texture bindings",
+            Shape::Transforms => "a transform source",
+            Shape::Name => "a name",
+            Shape::MemberPrefix => "a member prefix",
+            Shape::ImportPath => "an import path",
             Shape::Number { .. } => "a number",
         }
     }
@@ -185,6 +239,17 @@ impl Shape {
             Shape::Texels => "a list of `width × height` colours `[(r, g, b, a), ...]`, row by row".into(),
             Shape::Environment => "`Cube(faces: [+x, -x, +y, -y, +z, -z])`, each face a square texture of one size".into(),
             Shape::Faces => "a list of 6 square textures of one size, in the order +x, -x, +y, -y, +z, -z".into(),
+            Shape::Abi => "an ABI `(prefix: ..., import_path: ..., entry_points: ..., attributes: ..., uniforms: ..., textures: ..., transforms: ...)`".into(),
+            Shape::EntryPoints => "`(vertex: \"vs_main\", fragment: \"fs_main\")`".into(),
+            Shape::Attributes => "attributes `(position: ..., normal: ..., texcoord: ..., tangent: ...)`".into(),
+            Shape::Attribute => "`(location: n, format: Float32x3)`".into(),
+            Shape::Format => "`Float32x2`, `Float32x3`, `Float32x4`, `Float16x2` or `Float16x4`".into(),
+            Shape::UniformBlock => "`(group: g, binding: b, struct_name: \"Name\", member_prefix: \"u_\")`".into(),
+            Shape::TextureBindings => "`(group: g, sampler: b, first_binding: b)`".into(),
+            Shape::Transforms => "`Block`, or `User(group: g, binding: b, struct_name: \"Name\", model_view: \"...\", projection: \"...\", normal_matrix: \"...\")`".into(),
+            Shape::Name => format!("a string of {}", crate::abi::IDENTIFIER_ALLOWED),
+            Shape::MemberPrefix => "a string of ASCII letters, digits and `_`, starting with a letter, such as \"u_\"".into(),
+            Shape::ImportPath => "a string of names joined by `::`, such as \"lighting::scene\"".into(),
             Shape::Number { range: Range::Any } => "a number, such as `1.0`".into(),
             Shape::Number { range } => format!("a number, {}", range.allowed()),
         }
@@ -252,8 +317,35 @@ fn child(shape: Shape, step: Step<'_>) -> Option<Shape> {
             "dynamic" => Params,
             "fog" => Fog,
             "textures" => Textures,
+            "abi" => Abi,
             _ => return None,
         },
+        (Abi, Step::Field(name)) => match name {
+            "prefix" => Name,
+            "import_path" => ImportPath,
+            "entry_points" => EntryPoints,
+            "attributes" => Attributes,
+            "uniforms" => UniformBlock,
+            "textures" => TextureBindings,
+            "transforms" => Transforms,
+            _ => return None,
+        },
+        (EntryPoints, Step::Field("vertex" | "fragment")) => Name,
+        (Attributes, Step::Field("position" | "normal" | "texcoord" | "tangent")) => Attribute,
+        (Attribute, Step::Field("location")) => Number {
+            range: Range::Location,
+        },
+        (Attribute, Step::Field("format")) => Format,
+        (UniformBlock | TextureBindings | Transforms, Step::Field("group")) => Number {
+            range: Range::Group,
+        },
+        (UniformBlock | Transforms, Step::Field("binding"))
+        | (TextureBindings, Step::Field("sampler" | "first_binding")) => Number {
+            range: Range::Binding,
+        },
+        (UniformBlock | Transforms, Step::Field("struct_name")) => Name,
+        (UniformBlock, Step::Field("member_prefix")) => MemberPrefix,
+        (Transforms, Step::Field("model_view" | "projection" | "normal_matrix")) => Name,
         (Fog, Step::Field(name)) => match name {
             "mode" => FogMode,
             "density" => Number {
