@@ -2,7 +2,7 @@
 //! the Mesa environment workaround that lets wgpu's GL backend render to
 //! float colour buffers.
 
-use super::{Backend, Gpu, RuntimeError, TRANSFORMS_BINDING};
+use super::{Backend, Gpu, RuntimeError};
 
 impl Gpu {
     /// Opens a headless adapter and device on `backend`.
@@ -45,34 +45,12 @@ impl Gpu {
             })
             .await
             .map_err(|e| RuntimeError::Device(backend, e.to_string()))?;
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("Transforms"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: TRANSFORMS_BINDING,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: true,
-                    // Blocks with runtime parameters are longer than the
-                    // transforms; each render binds its own size.
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("lightc"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
         let uniform_alignment = u64::from(device.limits().min_uniform_buffer_offset_alignment);
         Ok(Gpu {
             backend,
             info,
             device,
             queue,
-            layout,
-            pipeline_layout,
             uniform_alignment,
         })
     }

@@ -3,10 +3,10 @@
 //! ([`Gpu::read`]); [`Gpu::render`] and [`Gpu::render_triangles`] do all
 //! three.
 
+use super::texture::Uploaded;
 use super::{
-    CLEAR, DEPTH_FORMAT, Depth, Draw, Frame, Gpu, Pipeline, RuntimeError, SURFACE_STRIDE, Shaders,
-    Size, Surface, TEXTURES_GROUP, TRANSFORMS_BINDING, TRANSFORMS_GROUP, TRANSFORMS_SIZE, Texture,
-    Topology, VERTEX_STRIDE, Vertex,
+    CLEAR, DEPTH_FORMAT, Depth, Draw, Frame, Gpu, Pipeline, RuntimeError, Shaders, Size, Surface,
+    Texture, Topology, Vertex,
 };
 
 /// A frame's colour target, its depth buffer (when the pipeline tests
@@ -74,18 +74,25 @@ impl Gpu {
         draws: &[Draw],
         textures: &[Texture],
     ) -> Result<Frame, RuntimeError> {
-        let texture_group = self.frame_textures(pipeline, vertices.len(), surfaces, textures)?;
-        let surface_buffer = texture_group
-            .as_ref()
-            .map(|_| self.surface_buffer(surfaces));
+        let uploaded = self.frame_textures(pipeline, vertices.len(), surfaces, textures)?;
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let vertex_buffer = self.vertex_buffer(vertices);
+        let vertex_buffers = pipeline
+            .layout
+            .buffers
+            .iter()
+            .map(|buffer| {
+                let mut bytes = buffer.bytes(vertices, surfaces);
+                // wgpu refuses zero-sized buffers, and copies need 4-byte multiples.
+                bytes.resize(bytes.len().max(buffer.stride().max(4) as usize), 0);
+                self.buffer("vertices", &bytes, wgpu::BufferUsages::VERTEX)
+            })
+            .collect();
         let index_buffer = indices.map(|indices| {
             let mut bytes: Vec<u8> = indices.iter().flat_map(|i| i.to_le_bytes()).collect();
             bytes.resize(bytes.len().max(4), 0);
             self.buffer("indices", &bytes, wgpu::BufferUsages::INDEX)
         });
-        let (bind_group, stride) = self.uniform_group(draws)?;
+        let bind_groups = self.bind_groups(pipeline, draws, uploaded.as_ref())?;
         let Targets {
             texture,
             view,
@@ -97,12 +104,9 @@ impl Gpu {
         Ok(Frame {
             pipeline: pipeline.pipeline.clone(),
             size,
-            vertex_buffer,
+            vertex_buffers,
             index_buffer,
-            bind_group,
-            surface_buffer,
-            texture_group,
-            stride,
+            bind_groups,
             ranges: draws.iter().map(|d| d.range.clone()).collect(),
             texture,
             view,
@@ -112,96 +116,140 @@ impl Gpu {
         })
     }
 
-    /// The textures' bind group, for a textured pipeline, after checking
-    /// that the frame gives one surface per vertex and the pipeline's
-    /// bindings; `None` for an untextured one, which takes neither.
+    /// The uploaded textures, for a textured pipeline, after checking that
+    /// the frame gives one surface per vertex (when the layout reads
+    /// them) and the pipeline's bindings; `None` for an untextured one,
+    /// which takes no textures.
     fn frame_textures(
         &self,
         pipeline: &Pipeline,
         vertices: usize,
         surfaces: &[Surface],
         textures: &[Texture],
-    ) -> Result<Option<wgpu::BindGroup>, RuntimeError> {
-        match &pipeline.textures {
-            None if textures.is_empty() && surfaces.is_empty() => Ok(None),
-            None => Err(RuntimeError::Mismatch(
-                "textures and surfaces need a textured pipeline".into(),
-            )),
-            Some((layout, bindings)) => {
-                if surfaces.len() != vertices {
-                    return Err(RuntimeError::Mismatch(format!(
-                        "{} surfaces for {} vertices",
-                        surfaces.len(),
-                        vertices
-                    )));
-                }
-                let given: Vec<u32> = textures.iter().map(|t| t.binding).collect();
-                if &given != bindings {
-                    return Err(RuntimeError::Mismatch(format!(
-                        "the pipeline binds textures at {bindings:?}, the frame gives {given:?}"
-                    )));
-                }
-                Ok(Some(self.texture_group(layout, textures)?))
-            }
-        }
-    }
-
-    /// The second vertex buffer: each [`Surface`]'s texture coordinate
-    /// and tangent.
-    fn surface_buffer(&self, surfaces: &[Surface]) -> wgpu::Buffer {
-        let mut bytes: Vec<u8> = surfaces
-            .iter()
-            .flat_map(|s| s.texcoord.iter().chain(&s.tangent))
-            .flat_map(|x| x.to_le_bytes())
-            .collect();
-        bytes.resize(bytes.len().max(SURFACE_STRIDE as usize), 0);
-        self.buffer("surfaces", &bytes, wgpu::BufferUsages::VERTEX)
-    }
-
-    /// The first vertex buffer: each [`Vertex`]'s position and normal.
-    fn vertex_buffer(&self, vertices: &[Vertex]) -> wgpu::Buffer {
-        let mut vertex_bytes = Vec::with_capacity(vertices.len() * VERTEX_STRIDE as usize);
-        for v in vertices {
-            for x in v.position.iter().chain(&v.normal) {
-                vertex_bytes.extend_from_slice(&x.to_le_bytes());
-            }
-        }
-        // wgpu refuses zero-sized buffers, and copies need 4-byte multiples.
-        vertex_bytes.resize(vertex_bytes.len().max(VERTEX_STRIDE as usize), 0);
-        self.buffer("vertices", &vertex_bytes, wgpu::BufferUsages::VERTEX)
-    }
-
-    /// Every draw's uniform block in one buffer, each at a multiple of the
-    /// device's offset alignment, bound at group 0 with a dynamic offset;
-    /// returns the bind group and that stride.
-    fn uniform_group(&self, draws: &[Draw]) -> Result<(wgpu::BindGroup, usize), RuntimeError> {
-        let block = draws
-            .first()
-            .map_or(TRANSFORMS_SIZE as usize, |d| d.uniforms.len());
-        if block < TRANSFORMS_SIZE as usize || draws.iter().any(|d| d.uniforms.len() != block) {
+    ) -> Result<Option<Uploaded>, RuntimeError> {
+        let reads_surfaces = pipeline.layout.buffers.iter().any(|b| b.reads_surfaces());
+        if reads_surfaces && surfaces.len() != vertices {
             return Err(RuntimeError::Mismatch(format!(
-                "every draw needs a uniform block of the same size, at least {TRANSFORMS_SIZE} bytes"
+                "{} surfaces for {} vertices",
+                surfaces.len(),
+                vertices
             )));
         }
-        let stride = wgpu::util::align_to(block, self.uniform_alignment as usize);
-        let mut uniform_bytes = vec![0u8; (draws.len().max(1)) * stride];
-        for (i, draw) in draws.iter().enumerate() {
-            uniform_bytes[i * stride..i * stride + block].copy_from_slice(&draw.uniforms);
+        if !reads_surfaces && !surfaces.is_empty() {
+            return Err(RuntimeError::Mismatch(
+                "surfaces need a pipeline whose layout reads them".into(),
+            ));
         }
-        let uniform_buffer = self.buffer("transforms", &uniform_bytes, wgpu::BufferUsages::UNIFORM);
-        let bind_group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("transforms"),
-            layout: &self.layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: TRANSFORMS_BINDING,
-                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                    buffer: &uniform_buffer,
-                    offset: 0,
-                    size: wgpu::BufferSize::new(block as u64),
-                }),
-            }],
-        });
-        Ok((bind_group, stride))
+        match &pipeline.textures {
+            None if textures.is_empty() => Ok(None),
+            None => Err(RuntimeError::Mismatch(
+                "textures need a textured pipeline".into(),
+            )),
+            Some(bindings) => {
+                let given: Vec<u32> = textures.iter().map(|t| t.binding).collect();
+                let expected: Vec<u32> = bindings.iter().map(|&(b, _)| b).collect();
+                if given != expected {
+                    return Err(RuntimeError::Mismatch(format!(
+                        "the pipeline binds textures at {expected:?}, the frame gives {given:?}"
+                    )));
+                }
+                Ok(Some(self.upload_textures(textures)?))
+            }
+        }
+    }
+
+    /// One bind group per group of the pipeline: each uniform block's
+    /// bytes for every draw in one buffer, each draw's at a multiple of the
+    /// device's offset alignment (bound with a dynamic offset), and, in the
+    /// textures' group, the sampler and the textures.
+    fn bind_groups(
+        &self,
+        pipeline: &Pipeline,
+        draws: &[Draw],
+        uploaded: Option<&Uploaded>,
+    ) -> Result<Vec<(u32, wgpu::BindGroup, Vec<usize>)>, RuntimeError> {
+        let blocks = &pipeline.layout.blocks;
+        let total = draws
+            .first()
+            .map_or(pipeline.layout.uniform_size(), |d| d.uniforms.len());
+        if total < pipeline.layout.uniform_size() || draws.iter().any(|d| d.uniforms.len() != total)
+        {
+            return Err(RuntimeError::Mismatch(format!(
+                "every draw needs uniform blocks of the same size, at least {} bytes",
+                pipeline.layout.uniform_size()
+            )));
+        }
+        // Each block's share of a draw's bytes: the last takes the rest.
+        let mut sizes: Vec<usize> = blocks.iter().map(|b| b.size as usize).collect();
+        if let Some(last) = sizes.last_mut() {
+            *last += total - pipeline.layout.uniform_size();
+        }
+        let mut buffers = Vec::new();
+        let mut start = 0;
+        for &size in &sizes {
+            let stride = wgpu::util::align_to(size.max(1), self.uniform_alignment as usize);
+            let mut bytes = vec![0u8; draws.len().max(1) * stride];
+            for (i, draw) in draws.iter().enumerate() {
+                bytes[i * stride..i * stride + size]
+                    .copy_from_slice(&draw.uniforms[start..start + size]);
+            }
+            start += size;
+            buffers.push((
+                self.buffer("uniforms", &bytes, wgpu::BufferUsages::UNIFORM),
+                size,
+                stride,
+            ));
+        }
+        let mut groups = Vec::new();
+        for (group, layout) in &pipeline.groups {
+            let mut entries: Vec<(u32, wgpu::BindingResource<'_>)> = Vec::new();
+            let mut strides = Vec::new();
+            let mut in_group: Vec<(u32, usize)> = blocks
+                .iter()
+                .enumerate()
+                .filter(|(_, b)| b.slot.group == *group)
+                .map(|(i, b)| (b.slot.binding, i))
+                .collect();
+            in_group.sort_unstable();
+            for (binding, i) in in_group {
+                let (buffer, size, stride) = &buffers[i];
+                entries.push((
+                    binding,
+                    wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                        buffer,
+                        offset: 0,
+                        size: wgpu::BufferSize::new(*size as u64),
+                    }),
+                ));
+                strides.push(*stride);
+            }
+            if let (Some(slot), Some(uploaded)) = (pipeline.layout.textures, uploaded) {
+                if slot.group == *group {
+                    entries.push((
+                        slot.binding,
+                        wgpu::BindingResource::Sampler(&uploaded.sampler),
+                    ));
+                    entries.extend(
+                        uploaded
+                            .views
+                            .iter()
+                            .map(|(b, view)| (*b, wgpu::BindingResource::TextureView(view))),
+                    );
+                }
+            }
+            entries.sort_by_key(|(b, _)| *b);
+            let entries: Vec<wgpu::BindGroupEntry<'_>> = entries
+                .into_iter()
+                .map(|(binding, resource)| wgpu::BindGroupEntry { binding, resource })
+                .collect();
+            let bind_group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("lightc"),
+                layout,
+                entries: &entries,
+            });
+            groups.push((*group, bind_group, strides));
+        }
+        Ok(groups)
     }
 
     /// The `size` `Rgba32Float` colour target, a depth buffer for
@@ -299,12 +347,8 @@ impl Gpu {
                 multiview_mask: None,
             });
             pass.set_pipeline(&frame.pipeline);
-            pass.set_vertex_buffer(0, frame.vertex_buffer.slice(..));
-            if let Some(surfaces) = &frame.surface_buffer {
-                pass.set_vertex_buffer(1, surfaces.slice(..));
-            }
-            if let Some(group) = &frame.texture_group {
-                pass.set_bind_group(TEXTURES_GROUP, group, &[]);
+            for (slot, buffer) in frame.vertex_buffers.iter().enumerate() {
+                pass.set_vertex_buffer(slot as u32, buffer.slice(..));
             }
             if let Some(index_buffer) = &frame.index_buffer {
                 pass.set_index_buffer(index_buffer.slice(..), wgpu::IndexFormat::Uint32);
@@ -314,8 +358,10 @@ impl Gpu {
                     if range.is_empty() {
                         continue;
                     }
-                    let offset = (i * frame.stride) as u32;
-                    pass.set_bind_group(TRANSFORMS_GROUP, &frame.bind_group, &[offset]);
+                    for (group, bind_group, strides) in &frame.bind_groups {
+                        let offsets: Vec<u32> = strides.iter().map(|s| (i * s) as u32).collect();
+                        pass.set_bind_group(*group, bind_group, &offsets);
+                    }
                     if frame.index_buffer.is_some() {
                         pass.draw_indexed(range.clone(), 0, 0..1);
                     } else {

@@ -2,9 +2,11 @@
 //! driver and reads the colours back as `f32`.
 //!
 //! It knows wgpu and, of lightc, only the shader ABI ([`lightc::abi`]): the
-//! shaders come in as text or words ([`Shaders`]), the uniforms as raw
-//! bytes ([`Draw`]) or matrices ([`Transforms`]), and the result goes out
-//! as one `[f32; 4]` per pixel of an `Rgba32Float` target. The
+//! shaders come in as text or words ([`Shaders`]), read through a
+//! [`Layout`] (lightc's default, a compiled scene's [`Layout::of`] its
+//! interface, or a user shader's own), the uniforms as raw bytes
+//! ([`Draw`]) or matrices ([`Transforms`]), and the result goes out as one
+//! `[f32; 4]` per pixel of an `Rgba32Float` target. The
 //! [`crate::validate`](mod@crate::validate) module places samples, calls this, and holds the
 //! result to the interpreter.
 //!
@@ -34,16 +36,19 @@ use std::ops::Range;
 
 mod device;
 mod frame;
+pub mod layout;
 mod pipeline;
 mod texture;
 
 pub use device::MESA_FLOAT_EXTENSION;
+pub use layout::{Attribute, Block, Buffer, Layout, Source, Step};
 
 pub use lightc::abi::{
     FRAGMENT_ENTRY, NORMAL_LOCATION, POSITION_LOCATION, SAMPLER_BINDING, TANGENT_LOCATION,
     TEXCOORD_LOCATION, TEXTURES_GROUP, TRANSFORMS_BINDING, TRANSFORMS_GROUP, TRANSFORMS_SIZE,
     VERTEX_ENTRY,
 };
+// The default ABI's names; a compiled scene's own come with its layout (`Layout::of`).
 
 /// The one entry point of each GLSL stage.
 pub const GLSL_ENTRY: &str = "main";
@@ -249,11 +254,14 @@ impl Transforms {
 }
 
 /// One draw call: a range of vertices (or of indices, when the render is
-/// indexed), with its own uniform block.
+/// indexed), with its own uniform blocks.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Draw {
-    /// The uniform block's bytes this draw sees (at least
-    /// [`TRANSFORMS_SIZE`]; every draw of a render has the same size).
+    /// The bytes of the uniform blocks this draw sees, one after another
+    /// in the pipeline's [`Layout::blocks`] order; the last takes what the
+    /// others leave, at least its size (lightc's default layout: one
+    /// block of at least [`TRANSFORMS_SIZE`]). Every draw of a render has
+    /// the same size.
     pub uniforms: Vec<u8>,
     /// The vertices (or indices) it draws.
     pub range: Range<u32>,
@@ -275,19 +283,20 @@ pub struct Gpu {
     info: wgpu::AdapterInfo,
     device: wgpu::Device,
     queue: wgpu::Queue,
-    layout: wgpu::BindGroupLayout,
-    pipeline_layout: wgpu::PipelineLayout,
     uniform_alignment: u64,
 }
 
-/// A render pipeline built from one [`Shaders`] pair.
+/// A render pipeline built from one [`Shaders`] pair and its [`Layout`].
 #[derive(Debug)]
 pub struct Pipeline {
     pipeline: wgpu::RenderPipeline,
     topology: Topology,
     depth: Depth,
-    /// The textures' bind group layout and bindings, for a textured pipeline.
-    textures: Option<(wgpu::BindGroupLayout, Vec<u32>)>,
+    layout: Layout,
+    /// Each bind group's layout, in group order.
+    groups: Vec<(u32, wgpu::BindGroupLayout)>,
+    /// The textures' bindings, and whether each is a cube, for a textured pipeline.
+    textures: Option<Vec<(u32, bool)>>,
 }
 
 /// A render set up once and drawn any number of times: its pipeline,
@@ -297,12 +306,11 @@ pub struct Pipeline {
 pub struct Frame {
     pipeline: wgpu::RenderPipeline,
     size: Size,
-    vertex_buffer: wgpu::Buffer,
+    vertex_buffers: Vec<wgpu::Buffer>,
     index_buffer: Option<wgpu::Buffer>,
-    bind_group: wgpu::BindGroup,
-    surface_buffer: Option<wgpu::Buffer>,
-    texture_group: Option<wgpu::BindGroup>,
-    stride: usize,
+    /// Each bind group, with the strides of its dynamic-offset buffers in
+    /// binding order: draw `i` binds them at `i · stride`.
+    bind_groups: Vec<(u32, wgpu::BindGroup, Vec<usize>)>,
     ranges: Vec<Range<u32>>,
     texture: wgpu::Texture,
     view: wgpu::TextureView,
@@ -312,6 +320,11 @@ pub struct Frame {
 }
 
 impl Pipeline {
+    /// How the pipeline reads its inputs.
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
     /// The primitive topology the pipeline draws.
     pub fn topology(&self) -> Topology {
         self.topology

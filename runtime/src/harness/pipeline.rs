@@ -1,49 +1,19 @@
 //! Render pipelines: shader modules (WGSL through wgpu's front end, SPIR-V
-//! and GLSL through passthrough), the vertex layouts, and the textures'
-//! bind group layout.
+//! and GLSL through passthrough), the vertex buffers and bind group
+//! layouts of a [`Layout`], and the pipeline itself.
 
 use std::borrow::Cow;
 
+use super::layout::{Layout, Step};
 use super::{
-    Backend, DEPTH_FORMAT, Depth, FRAGMENT_ENTRY, GLSL_ENTRY, Gpu, NORMAL_LOCATION,
-    POSITION_LOCATION, Pipeline, RuntimeError, SAMPLER_BINDING, SURFACE_STRIDE, Shaders,
-    TANGENT_LOCATION, TEXCOORD_LOCATION, Texture, Topology, VERTEX_ENTRY, VERTEX_STRIDE,
+    Backend, DEPTH_FORMAT, Depth, GLSL_ENTRY, Gpu, Pipeline, RuntimeError, Shaders, Texture,
+    Topology,
 };
-
-/// A [`Vertex`](super::Vertex)'s attributes: position and normal, each
-/// `Float32x3`.
-const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 2] = [
-    wgpu::VertexAttribute {
-        format: wgpu::VertexFormat::Float32x3,
-        offset: 0,
-        shader_location: POSITION_LOCATION,
-    },
-    wgpu::VertexAttribute {
-        format: wgpu::VertexFormat::Float32x3,
-        offset: 12,
-        shader_location: NORMAL_LOCATION,
-    },
-];
-
-/// A [`Surface`](super::Surface)'s attributes: the texture coordinate
-/// (`Float32x2`) and the tangent (`Float32x4`).
-const SURFACE_ATTRIBUTES: [wgpu::VertexAttribute; 2] = [
-    wgpu::VertexAttribute {
-        format: wgpu::VertexFormat::Float32x2,
-        offset: 0,
-        shader_location: TEXCOORD_LOCATION,
-    },
-    wgpu::VertexAttribute {
-        format: wgpu::VertexFormat::Float32x4,
-        offset: 8,
-        shader_location: TANGENT_LOCATION,
-    },
-];
 
 /// A pipeline's two stages: each one's module and entry point.
 struct Stages {
-    vertex: (wgpu::ShaderModule, &'static str),
-    fragment: (wgpu::ShaderModule, &'static str),
+    vertex: (wgpu::ShaderModule, String),
+    fragment: (wgpu::ShaderModule, String),
 }
 
 impl Gpu {
@@ -77,11 +47,11 @@ impl Gpu {
         unsafe { self.device.create_shader_module_passthrough(descriptor) }
     }
 
-    /// Builds the render pipeline for a shader pair: the explicit layout
-    /// (one dynamic-offset uniform buffer at group 0, binding 0), position
-    /// and normal as `Float32x3` at locations 0 and 1 (24-byte stride), an
-    /// `Rgba32Float` target, culling off, front faces counter-clockwise, no
-    /// depth test.
+    /// Builds the render pipeline for a shader pair under lightc's default
+    /// ABI ([`Layout::lightc`]): one dynamic-offset uniform buffer at group
+    /// 0, binding 0, position and normal as `Float32x3` at locations 0 and
+    /// 1 (24-byte stride), an `Rgba32Float` target, culling off, front
+    /// faces counter-clockwise, no depth test.
     pub fn pipeline(
         &self,
         shaders: &Shaders,
@@ -97,14 +67,16 @@ impl Gpu {
         topology: Topology,
         depth: Depth,
     ) -> Result<Pipeline, RuntimeError> {
-        self.build_pipeline(shaders, topology, depth, None)
+        let layout = Layout::lightc(lightc::abi::TRANSFORMS_SIZE, false);
+        self.pipeline_for(shaders, &layout, topology, depth, &[])
     }
 
     /// [`Gpu::pipeline_with`] for textured shaders: a second vertex buffer
     /// of [`Surface`](super::Surface)s (`Float32x2` at
-    /// [`TEXCOORD_LOCATION`], `Float32x4` at [`TANGENT_LOCATION`]), and
-    /// bind group [`TEXTURES_GROUP`](super::TEXTURES_GROUP) holding a
-    /// non-filtering sampler at [`SAMPLER_BINDING`] and one
+    /// [`TEXCOORD_LOCATION`](super::TEXCOORD_LOCATION), `Float32x4` at
+    /// [`TANGENT_LOCATION`](super::TANGENT_LOCATION)), and bind group
+    /// [`TEXTURES_GROUP`](super::TEXTURES_GROUP) holding a non-filtering
+    /// sampler at [`SAMPLER_BINDING`](super::SAMPLER_BINDING) and one
     /// unfilterable-float 2D texture at each of `bindings` (in increasing
     /// order, as the GL backend numbers its texture units by layout order).
     pub fn textured_pipeline(
@@ -114,9 +86,17 @@ impl Gpu {
         depth: Depth,
         bindings: &[u32],
     ) -> Result<Pipeline, RuntimeError> {
-        check_bindings(bindings)?;
-        let layout: Vec<(u32, bool)> = bindings.iter().map(|&b| (b, false)).collect();
-        self.build_pipeline(shaders, topology, depth, Some(&layout))
+        let textures: Vec<Texture> = bindings
+            .iter()
+            .map(|&binding| Texture {
+                binding,
+                width: 1,
+                height: 1,
+                layers: 1,
+                texels: Vec::new(),
+            })
+            .collect();
+        self.textured_pipeline_for(shaders, topology, depth, &textures)
     }
 
     /// [`Gpu::textured_pipeline`] for `textures`' bindings, each bound as
@@ -128,39 +108,106 @@ impl Gpu {
         depth: Depth,
         textures: &[Texture],
     ) -> Result<Pipeline, RuntimeError> {
-        let bindings: Vec<u32> = textures.iter().map(|t| t.binding).collect();
-        check_bindings(&bindings)?;
-        let layout: Vec<(u32, bool)> = textures
-            .iter()
-            .map(|t| (t.binding, t.layers == 6))
-            .collect();
-        self.build_pipeline(shaders, topology, depth, Some(&layout))
+        let layout = Layout::lightc(lightc::abi::TRANSFORMS_SIZE, true);
+        self.pipeline_for(shaders, &layout, topology, depth, textures)
     }
 
-    /// The pipeline, with the textures' group when `textures` (each
-    /// binding, and whether it is a cube) is given.
-    fn build_pipeline(
+    /// The pipeline for a shader pair read through `layout`: its vertex
+    /// buffers, one dynamic-offset uniform buffer per block, and, when
+    /// the layout has a textures' group, a non-filtering sampler and one
+    /// unfilterable-float texture per element of `textures` (2D, or cube
+    /// for 6 layers), at the textures' bindings. Culling is off, front
+    /// faces counter-clockwise, the target `Rgba32Float`.
+    ///
+    /// SPIR-V runs only where every group's bindings are dense
+    /// ([`Layout::is_dense`]): wgpu's Vulkan backend numbers a layout's
+    /// entries densely and cannot rewrite passthrough SPIR-V to match.
+    pub fn pipeline_for(
         &self,
         shaders: &Shaders,
+        layout: &Layout,
         topology: Topology,
         depth: Depth,
-        textures: Option<&[(u32, bool)]>,
+        textures: &[Texture],
     ) -> Result<Pipeline, RuntimeError> {
+        let textured = layout.textures.is_some();
+        if !textured && !textures.is_empty() {
+            return Err(RuntimeError::Mismatch(
+                "textures need a layout with a textures' group".into(),
+            ));
+        }
+        let mut bindings: Vec<u32> = textures.iter().map(|t| t.binding).collect();
+        if let Some(sampler) = layout.textures {
+            check_bindings(&bindings, sampler.binding)?;
+        }
+        if matches!(shaders, Shaders::SpirV(_)) && !layout.is_dense(textures) {
+            return Err(RuntimeError::Mismatch(
+                "passthrough SPIR-V needs each bind group's bindings dense from 0: wgpu's \
+                 Vulkan backend renumbers a layout's entries densely and cannot rewrite the \
+                 SPIR-V's bindings to match (WGSL, which wgpu rewrites, runs with any)"
+                    .into(),
+            ));
+        }
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let stages = self.shader_modules(shaders)?;
-        let buffers = vertex_buffers(textures.is_some());
-        let textured = textures.map(|bindings| self.texture_layouts(bindings));
-        let layout = textured
-            .as_ref()
-            .map_or(&self.pipeline_layout, |(_, layout)| layout);
+        let stages = self.shader_modules(shaders, layout)?;
+        let cubes: Vec<(u32, bool)> = textures.iter().map(|t| (t.binding, t.layers == 6)).collect();
+        let groups = self.group_layouts(layout, textured.then_some(&cubes[..]));
+        let group_refs: Vec<Option<&wgpu::BindGroupLayout>> = {
+            let count = groups.last().map_or(0, |(g, _)| *g as usize + 1);
+            (0..count)
+                .map(|g| groups.iter().find(|(i, _)| *i as usize == g).map(|(_, l)| l))
+                .collect()
+        };
+        let pipeline_layout = self
+            .device
+            .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("lightc"),
+                bind_group_layouts: &group_refs,
+                immediate_size: 0,
+            });
+        let attributes: Vec<Vec<wgpu::VertexAttribute>> = layout
+            .buffers
+            .iter()
+            .map(|buffer| {
+                let mut offset = 0;
+                buffer
+                    .attributes
+                    .iter()
+                    .map(|a| {
+                        let attribute = wgpu::VertexAttribute {
+                            format: vertex_format(a.format),
+                            offset,
+                            shader_location: a.location,
+                        };
+                        offset += u64::from(a.format.size());
+                        attribute
+                    })
+                    .collect()
+            })
+            .collect();
+        let buffers: Vec<Option<wgpu::VertexBufferLayout<'_>>> = layout
+            .buffers
+            .iter()
+            .zip(&attributes)
+            .map(|(buffer, attributes)| {
+                Some(wgpu::VertexBufferLayout {
+                    array_stride: buffer.stride(),
+                    step_mode: match buffer.step {
+                        Step::Vertex => wgpu::VertexStepMode::Vertex,
+                        Step::Instance => wgpu::VertexStepMode::Instance,
+                    },
+                    attributes,
+                })
+            })
+            .collect();
         let pipeline = self
             .device
             .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some("lightc"),
-                layout: Some(layout),
+                layout: Some(&pipeline_layout),
                 vertex: wgpu::VertexState {
                     module: &stages.vertex.0,
-                    entry_point: Some(stages.vertex.1),
+                    entry_point: Some(&stages.vertex.1),
                     compilation_options: Default::default(),
                     buffers: &buffers,
                 },
@@ -169,7 +216,7 @@ impl Gpu {
                 multisample: wgpu::MultisampleState::default(),
                 fragment: Some(wgpu::FragmentState {
                     module: &stages.fragment.0,
-                    entry_point: Some(stages.fragment.1),
+                    entry_point: Some(&stages.fragment.1),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format: wgpu::TextureFormat::Rgba32Float,
@@ -181,24 +228,25 @@ impl Gpu {
                 cache: None,
             });
         self.check("creating the pipeline", pollster::block_on(scope.pop()))?;
-        let texture_layout = textured
-            .zip(textures)
-            .map(|((group, _), bindings)| (group, bindings.iter().map(|&(b, _)| b).collect()));
+        bindings.sort_unstable();
         Ok(Pipeline {
             pipeline,
             topology,
             depth,
-            textures: texture_layout,
+            layout: layout.clone(),
+            groups,
+            textures: textured.then_some(cubes),
         })
     }
 
     /// The shader modules and entry points for `shaders` on this backend:
     /// one WGSL or SPIR-V module for both stages, or one GLSL module each.
-    fn shader_modules(&self, shaders: &Shaders) -> Result<Stages, RuntimeError> {
-        let entry = |name: &'static str| wgpu::PassthroughShaderEntryPoint {
-            name: Cow::Borrowed(name),
+    fn shader_modules(&self, shaders: &Shaders, layout: &Layout) -> Result<Stages, RuntimeError> {
+        let entry = |name: &str| wgpu::PassthroughShaderEntryPoint {
+            name: Cow::Owned(name.to_owned()),
             workgroup_size: (0, 0, 0),
         };
+        let (vs, fs) = (layout.vertex_entry.clone(), layout.fragment_entry.clone());
         match (shaders, self.backend) {
             (Shaders::Wgsl(source), _) => {
                 let module = self
@@ -208,21 +256,21 @@ impl Gpu {
                         source: wgpu::ShaderSource::Wgsl(Cow::Borrowed(source)),
                     });
                 Ok(Stages {
-                    vertex: (module.clone(), VERTEX_ENTRY),
-                    fragment: (module, FRAGMENT_ENTRY),
+                    vertex: (module.clone(), vs),
+                    fragment: (module, fs),
                 })
             }
             (Shaders::SpirV(words), Backend::Vulkan) => {
                 self.require_passthrough("SPIR-V")?;
                 let module = self.passthrough(wgpu::ShaderModuleDescriptorPassthrough {
                     label: Some("lightc spir-v"),
-                    entry_points: Cow::Owned(vec![entry(VERTEX_ENTRY), entry(FRAGMENT_ENTRY)]),
+                    entry_points: Cow::Owned(vec![entry(&vs), entry(&fs)]),
                     spirv: Some(Cow::Borrowed(words)),
                     ..Default::default()
                 });
                 Ok(Stages {
-                    vertex: (module.clone(), VERTEX_ENTRY),
-                    fragment: (module, FRAGMENT_ENTRY),
+                    vertex: (module.clone(), vs),
+                    fragment: (module, fs),
                 })
             }
             (Shaders::Glsl { vertex, fragment }, Backend::Gl) => {
@@ -236,8 +284,8 @@ impl Gpu {
                     })
                 };
                 Ok(Stages {
-                    vertex: (stage("lightc glsl vertex", vertex), GLSL_ENTRY),
-                    fragment: (stage("lightc glsl fragment", fragment), GLSL_ENTRY),
+                    vertex: (stage("lightc glsl vertex", vertex), GLSL_ENTRY.into()),
+                    fragment: (stage("lightc glsl fragment", fragment), GLSL_ENTRY.into()),
                 })
             }
             (Shaders::SpirV(_), Backend::Gl) => Err(RuntimeError::Mismatch(
@@ -249,80 +297,105 @@ impl Gpu {
         }
     }
 
-    /// Group 1's layout (the non-filtering sampler at [`SAMPLER_BINDING`],
-    /// then each texture, 2D or cube), and the pipeline layout of groups 0
-    /// and 1.
-    fn texture_layouts(
+    /// Each group's bind group layout, in group order: its uniform
+    /// buffers (dynamic offsets) and, in the textures' group, the
+    /// non-filtering sampler and each texture (2D or cube), all entries in
+    /// binding order (the order wgpu's GL backend numbers units in).
+    fn group_layouts(
         &self,
-        bindings: &[(u32, bool)],
-    ) -> (wgpu::BindGroupLayout, wgpu::PipelineLayout) {
-        let mut entries = vec![wgpu::BindGroupLayoutEntry {
-            binding: SAMPLER_BINDING,
-            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::NonFiltering),
-            count: None,
-        }];
-        entries.extend(
-            bindings
-                .iter()
-                .map(|&(binding, cube)| wgpu::BindGroupLayoutEntry {
-                    binding,
-                    visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                        view_dimension: if cube {
-                            wgpu::TextureViewDimension::Cube
-                        } else {
-                            wgpu::TextureViewDimension::D2
+        layout: &Layout,
+        textures: Option<&[(u32, bool)]>,
+    ) -> Vec<(u32, wgpu::BindGroupLayout)> {
+        let mut groups: Vec<u32> = layout.blocks.iter().map(|b| b.slot.group).collect();
+        if let (Some(slot), Some(_)) = (layout.textures, textures) {
+            groups.push(slot.group);
+        }
+        groups.sort_unstable();
+        groups.dedup();
+        groups
+            .into_iter()
+            .map(|group| {
+                let mut entries: Vec<wgpu::BindGroupLayoutEntry> = layout
+                    .blocks
+                    .iter()
+                    .filter(|b| b.slot.group == group)
+                    .map(|b| wgpu::BindGroupLayoutEntry {
+                        binding: b.slot.binding,
+                        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                        ty: wgpu::BindingType::Buffer {
+                            ty: wgpu::BufferBindingType::Uniform,
+                            has_dynamic_offset: true,
+                            // Blocks with runtime parameters are longer than
+                            // the transforms; each render binds its own size.
+                            min_binding_size: None,
                         },
-                        multisampled: false,
-                    },
-                    count: None,
-                }),
-        );
-        let layout = self
-            .device
-            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some("textures"),
-                entries: &entries,
-            });
-        let pipeline_layout = self
-            .device
-            .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some("lightc textured"),
-                bind_group_layouts: &[Some(&self.layout), Some(&layout)],
-                immediate_size: 0,
-            });
-        (layout, pipeline_layout)
+                        count: None,
+                    })
+                    .collect();
+                if let (Some(slot), Some(textures)) = (layout.textures, textures) {
+                    if slot.group == group {
+                        entries.push(wgpu::BindGroupLayoutEntry {
+                            binding: slot.binding,
+                            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                            ty: wgpu::BindingType::Sampler(
+                                wgpu::SamplerBindingType::NonFiltering,
+                            ),
+                            count: None,
+                        });
+                        entries.extend(textures.iter().map(|&(binding, cube)| {
+                            wgpu::BindGroupLayoutEntry {
+                                binding,
+                                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                                ty: wgpu::BindingType::Texture {
+                                    sample_type: wgpu::TextureSampleType::Float {
+                                        filterable: false,
+                                    },
+                                    view_dimension: if cube {
+                                        wgpu::TextureViewDimension::Cube
+                                    } else {
+                                        wgpu::TextureViewDimension::D2
+                                    },
+                                    multisampled: false,
+                                },
+                                count: None,
+                            }
+                        }));
+                    }
+                }
+                entries.sort_by_key(|e| e.binding);
+                let label = format!("lightc group {group}");
+                let bind_group_layout =
+                    self.device
+                        .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                            label: Some(&label),
+                            entries: &entries,
+                        });
+                (group, bind_group_layout)
+            })
+            .collect()
     }
 }
 
-/// Texture bindings must increase and leave [`SAMPLER_BINDING`] free.
-fn check_bindings(bindings: &[u32]) -> Result<(), RuntimeError> {
-    if bindings.windows(2).any(|w| w[0] >= w[1]) || bindings.contains(&SAMPLER_BINDING) {
+/// Texture bindings must increase and leave the sampler's free.
+fn check_bindings(bindings: &[u32], sampler: u32) -> Result<(), RuntimeError> {
+    if bindings.windows(2).any(|w| w[0] >= w[1]) || bindings.contains(&sampler) {
         return Err(RuntimeError::Mismatch(format!(
-            "texture bindings must increase and leave {SAMPLER_BINDING} to the sampler"
+            "texture bindings must increase and leave {sampler} to the sampler"
         )));
     }
     Ok(())
 }
 
-/// The vertex buffers: [`Vertex`](super::Vertex)es, then, for a textured
-/// pipeline, [`Surface`](super::Surface)s.
-fn vertex_buffers(textured: bool) -> Vec<Option<wgpu::VertexBufferLayout<'static>>> {
-    let mut buffers = vec![Some(wgpu::VertexBufferLayout {
-        array_stride: VERTEX_STRIDE,
-        step_mode: wgpu::VertexStepMode::Vertex,
-        attributes: &VERTEX_ATTRIBUTES,
-    })];
-    if textured {
-        buffers.push(Some(wgpu::VertexBufferLayout {
-            array_stride: SURFACE_STRIDE,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &SURFACE_ATTRIBUTES,
-        }));
+/// wgpu's name for a vertex format.
+fn vertex_format(format: lightc::abi::VertexFormat) -> wgpu::VertexFormat {
+    use lightc::abi::VertexFormat as F;
+    match format {
+        F::Float32x2 => wgpu::VertexFormat::Float32x2,
+        F::Float32x3 => wgpu::VertexFormat::Float32x3,
+        F::Float32x4 => wgpu::VertexFormat::Float32x4,
+        F::Float16x2 => wgpu::VertexFormat::Float16x2,
+        F::Float16x4 => wgpu::VertexFormat::Float16x4,
     }
-    buffers
 }
 
 /// The topology, culling off, front faces counter-clockwise.

@@ -1,16 +1,18 @@
 //! Texture upload: each [`Texture`] checked, uploaded as
-//! [`TEXTURE_FORMAT`] with one level, and bound with a nearest, repeating
-//! sampler in the textures' group.
+//! [`TEXTURE_FORMAT`] with one level, and given a nearest, repeating
+//! sampler, for the frame to bind in the textures' group.
 
-use super::{Gpu, RuntimeError, SAMPLER_BINDING, TEXTURE_FORMAT, Texture};
+use super::{Gpu, RuntimeError, TEXTURE_FORMAT, Texture};
+
+/// The uploaded textures: the sampler, and each texture's binding and view.
+pub(super) struct Uploaded {
+    pub sampler: wgpu::Sampler,
+    pub views: Vec<(u32, wgpu::TextureView)>,
+}
 
 impl Gpu {
-    /// Uploads the textures and binds them with a nearest, repeating sampler.
-    pub(super) fn texture_group(
-        &self,
-        layout: &wgpu::BindGroupLayout,
-        textures: &[Texture],
-    ) -> Result<wgpu::BindGroup, RuntimeError> {
+    /// Uploads the textures and makes a nearest, repeating sampler.
+    pub(super) fn upload_textures(&self, textures: &[Texture]) -> Result<Uploaded, RuntimeError> {
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let sampler = self.device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("nearest, repeat"),
@@ -27,21 +29,8 @@ impl Gpu {
             check_texture(t)?;
             views.push((t.binding, self.upload(t)));
         }
-        let mut entries = vec![wgpu::BindGroupEntry {
-            binding: SAMPLER_BINDING,
-            resource: wgpu::BindingResource::Sampler(&sampler),
-        }];
-        entries.extend(views.iter().map(|(binding, view)| wgpu::BindGroupEntry {
-            binding: *binding,
-            resource: wgpu::BindingResource::TextureView(view),
-        }));
-        let group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("textures"),
-            layout,
-            entries: &entries,
-        });
         self.check("uploading the textures", pollster::block_on(scope.pop()))?;
-        Ok(group)
+        Ok(Uploaded { sampler, views })
     }
 
     /// Uploads one checked texture and returns its view: 2D, or a cube
