@@ -263,9 +263,57 @@ impl Compiled {
         interp::Uniforms::for_model_view(self.scene.model_view, params)
     }
 
-    /// The uniform block's layout (`docs/abi.md`).
+    /// The uniform block's layout (`docs/abi.md`); no members when the
+    /// shaders declare no block (the transforms elsewhere and no runtime
+    /// parameters).
     pub fn uniform_layout(&self) -> &abi::UniformLayout {
         &self.lowered.layout
+    }
+
+    /// What the shaders bind under the scene's ABI: entry points,
+    /// attributes, every resource's group and binding, and the module
+    /// form's functions.
+    pub fn interface(&self) -> &abi::Interface {
+        &self.lowered.interface
+    }
+
+    /// The ABI the shaders were compiled with (the spec's `abi`).
+    pub fn abi(&self) -> &abi::Abi {
+        &self.lowered.abi
+    }
+
+    /// The bytes of a transforms struct (`transforms: User(...)`, or a
+    /// renderer's own): `model_view`, `projection` and `normal_matrix` at
+    /// offsets 0, 64 and 128 in WGSL's uniform layout, 176 bytes.
+    pub fn transforms_bytes(&self, uniforms: &interp::Uniforms<f64>) -> Vec<u8> {
+        let mut bytes = vec![0u8; abi::TRANSFORMS_SIZE as usize];
+        let mut put = |offset: usize, values: &[f64]| {
+            for (i, &v) in values.iter().enumerate() {
+                let at = offset + 4 * i;
+                bytes[at..at + 4].copy_from_slice(&(v as f32).to_le_bytes());
+            }
+        };
+        put(0, uniforms.model_view.as_flattened());
+        put(64, uniforms.projection.as_flattened());
+        for (c, column) in uniforms.normal_matrix.iter().enumerate() {
+            put(128 + 16 * c, column);
+        }
+        bytes
+    }
+
+    /// The bytes of every uniform buffer the whole shaders read, in the
+    /// interface's order (the order of `lightc_runtime`'s `Layout::of`):
+    /// the uniform block when declared, then the transforms struct when
+    /// the ABI has one.
+    pub fn draw_bytes(&self, uniforms: &interp::Uniforms<f64>) -> Vec<u8> {
+        let mut bytes = Vec::new();
+        if self.lowered.interface.uniforms().is_some() {
+            bytes.extend(self.uniform_bytes(uniforms));
+        }
+        if self.lowered.interface.transforms().is_some() {
+            bytes.extend(self.transforms_bytes(uniforms));
+        }
+        bytes
     }
 
     /// The runtime parameters, in uniform-block order.

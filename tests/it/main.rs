@@ -10,6 +10,7 @@ mod golden;
 mod gpu;
 mod guards;
 mod half;
+mod module_form;
 mod preview;
 mod reference;
 mod shapes;

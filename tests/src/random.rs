@@ -636,6 +636,105 @@ pub fn all_params(scene: &Scene) -> Vec<Param> {
     out
 }
 
+/// A random ABI for `scene` that passes `spec::check`: distinct locations
+/// with random formats wide enough, random names, the uniform block, the
+/// transforms (lightc's block, or an application struct half the time)
+/// and the textures in random groups. With `dense`, each group's bindings
+/// are 0, 1, 2, ... (what passthrough SPIR-V on wgpu needs); otherwise
+/// some are left with gaps.
+pub fn abi(rng: &mut Rng, scene: &Scene, dense: bool) -> lightc::abi::Abi {
+    use lightc::abi::{Abi, AttributeKind, Slot, TransformSource, UserTransforms};
+    let mut abi = Abi {
+        prefix: rng.pick(&["lit", "scene_light", "shading", "fx"]).into(),
+        vertex_entry: rng.pick(&["vertex_main", "vs_lit", "main_vertex"]).into(),
+        fragment_entry: rng
+            .pick(&["fragment_main", "fs_lit", "main_fragment"])
+            .into(),
+        ..Abi::default()
+    };
+    abi.uniforms.struct_name = rng
+        .chance(0.5)
+        .then(|| rng.pick(&["Lighting", "SceneBlock", "LitUniforms"]).into());
+    abi.uniforms.member_prefix = rng.pick(&["", "u_", "lit_"]).into();
+    let mut locations: Vec<u32> = (0..=lightc::abi::MAX_LOCATION).collect();
+    for kind in AttributeKind::ALL {
+        let location = locations.remove(rng.below(locations.len()));
+        let formats: Vec<_> = kind.formats().collect();
+        *abi.attributes.get_mut(kind) = lightc::abi::Attribute {
+            location,
+            format: rng.pick(&formats),
+        };
+    }
+    let user = rng.chance(0.5);
+    let block = !user || !scene.dynamic.is_empty();
+    let maps = scene.textures.count();
+    // Each resource, by group; then bindings in a random order per group.
+    let mut group = || rng.below(lightc::abi::MAX_GROUP as usize + 1) as u32;
+    let (block_group, transforms_group, textures_group) = (group(), group(), group());
+    #[derive(Clone, Copy, PartialEq)]
+    enum Item {
+        Block,
+        Transforms,
+        Textures,
+    }
+    let mut slots: Vec<(Item, Slot)> = Vec::new();
+    for g in 0..=lightc::abi::MAX_GROUP {
+        let mut items = Vec::new();
+        if block && block_group == g {
+            items.push(Item::Block);
+        }
+        if user && transforms_group == g {
+            items.push(Item::Transforms);
+        }
+        if maps > 0 && textures_group == g {
+            items.push(Item::Textures);
+        }
+        let mut next = 0;
+        while !items.is_empty() {
+            let item = items.remove(rng.below(items.len()));
+            if !dense {
+                next += rng.below(3) as u32;
+            }
+            slots.push((
+                item,
+                Slot {
+                    group: g,
+                    binding: next,
+                },
+            ));
+            next += if item == Item::Textures { maps + 1 } else { 1 };
+        }
+    }
+    let slot = |item| slots.iter().find(|(i, _)| *i == item).map(|(_, s)| *s);
+    if let Some(s) = slot(Item::Block) {
+        abi.uniforms.slot = s;
+    }
+    if let Some(s) = slot(Item::Textures) {
+        let sampler_first = rng.chance(0.5);
+        abi.textures.group = s.group;
+        abi.textures.sampler = if sampler_first {
+            s.binding
+        } else {
+            s.binding + maps
+        };
+        abi.textures.first = if sampler_first {
+            s.binding + 1
+        } else {
+            s.binding
+        };
+    }
+    if user {
+        abi.transforms = TransformSource::User(UserTransforms {
+            slot: slot(Item::Transforms).expect("placed above"),
+            struct_name: rng.pick(&["Camera", "ViewBlock", "Matrices"]).into(),
+            model_view: rng.pick(&["model_view", "view_model", "mv"]).into(),
+            projection: rng.pick(&["projection", "proj", "clip_from_view"]).into(),
+            normal_matrix: rng.pick(&["normal_matrix", "normals", "nm"]).into(),
+        });
+    }
+    abi
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -108,6 +108,8 @@ pub enum Returns {
     /// The struct [`ModuleInterface::colors`] of two colours, `front` and
     /// `back` (the per-vertex function of a two-sided scene).
     Colors,
+    /// An eye-space normal, `vec3<f32>` (`PREFIX_normal`).
+    Normal,
 }
 
 /// One function of the module form.
@@ -132,6 +134,7 @@ impl ModuleFunction {
         let returns = match self.returns {
             Returns::Color => "vec4<f32>",
             Returns::Colors => colors.unwrap_or("Colors"),
+            Returns::Normal => "vec3<f32>",
         };
         format!("fn {}({}) -> {returns}", self.name, params.join(", "))
     }
@@ -140,12 +143,21 @@ impl ModuleFunction {
 /// The module form's functions.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct ModuleInterface {
-    /// Per fragment: `PREFIX_shade`. Per vertex: `PREFIX_vertex`, then
-    /// `PREFIX_fragment`.
+    /// Per fragment: `PREFIX_shade`, then `PREFIX_normal`. Per vertex:
+    /// `PREFIX_vertex`, then `PREFIX_fragment`.
     pub functions: Vec<ModuleFunction>,
     /// The name of the struct the per-vertex function of a two-sided
     /// scene returns (`PREFIX_Colors`, members `front` and `back`).
     pub colors: Option<String>,
+}
+
+impl ModuleInterface {
+    /// The function called `PREFIX_suffix`, if the module has it.
+    pub fn function(&self, suffix: &str) -> Option<&ModuleFunction> {
+        self.functions
+            .iter()
+            .find(|f| f.name.rsplit_once('_').is_some_and(|(_, s)| s == suffix))
+    }
 }
 
 /// What one compiled scene binds: everything an application must match.

@@ -8,7 +8,9 @@
 //! - per fragment, at the varyings: `PREFIX_shade(position_eye,
 //!   normal_eye, front_facing[, texcoord][, tangent_eye])` is the fragment
 //!   stage, each varying an argument, named by the one attribute it is
-//!   computed from;
+//!   computed from; `PREFIX_normal(normal_eye)` is what the vertex stage
+//!   does to the eye-space normal before it is interpolated (it returns
+//!   its argument unless the scene normalises per vertex first);
 //! - per vertex, where the transforms end: `PREFIX_vertex(position_eye,
 //!   normal_eye)` takes the eye-space position (`(model_view × (p,
 //!   1)).xyz`) and normal (`normal_matrix × n`) in place of those two
@@ -165,6 +167,50 @@ impl Cx<'_> {
                 name,
                 params,
                 returns: Returns::Color,
+            },
+        );
+        self.vertex_normal()
+    }
+
+    /// `PREFIX_normal(normal_eye)`: the vertex stage's part of the normal
+    /// varying, from `normal_matrix × normal` to the value interpolated.
+    fn vertex_normal(&mut self) -> Result<(), LowerError> {
+        let program = self.program;
+        let cut = eye_normal(program);
+        let depends = dependencies(program);
+        let varying = program
+            .varyings()
+            .into_iter()
+            .find_map(|v| match program.node(v).expr {
+                Expr::Varying(inner) if depends[inner.index()] == NORMAL => Some(inner),
+                _ => None,
+            });
+        let mut f = self.lowerer();
+        self.arguments(&mut f, &[Port::NormalEye]);
+        if let Some(cut) = cut {
+            f.bind_argument(cut, 0);
+        }
+        let name = self.name("normal");
+        let value = match varying {
+            Some(inner) => {
+                check_cut(&f, &[inner], &name)?;
+                f.lower_reachable(&[inner], Stage::Vertex);
+                f.value(inner)
+            }
+            // No normal reaches the fragment stage: nothing to prepare.
+            None => f.pre_emitted(Expression::FunctionArgument(0)),
+        };
+        let result = FunctionResult {
+            ty: self.types.vectors[1],
+            binding: None,
+        };
+        let function = f.finish(value, result, &name);
+        self.push(
+            function,
+            ModuleFunction {
+                name,
+                params: vec![Port::NormalEye],
+                returns: Returns::Normal,
             },
         );
         Ok(())

@@ -168,7 +168,11 @@ impl Layout {
                     VertexFormat::Float32x3,
                     abi::POSITION_LOCATION,
                 ),
-                attribute(Source::Normal, VertexFormat::Float32x3, abi::NORMAL_LOCATION),
+                attribute(
+                    Source::Normal,
+                    VertexFormat::Float32x3,
+                    abi::NORMAL_LOCATION,
+                ),
             ],
         }];
         if textured {

@@ -150,12 +150,20 @@ impl Gpu {
         }
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let stages = self.shader_modules(shaders, layout)?;
-        let cubes: Vec<(u32, bool)> = textures.iter().map(|t| (t.binding, t.layers == 6)).collect();
+        let cubes: Vec<(u32, bool)> = textures
+            .iter()
+            .map(|t| (t.binding, t.layers == 6))
+            .collect();
         let groups = self.group_layouts(layout, textured.then_some(&cubes[..]));
         let group_refs: Vec<Option<&wgpu::BindGroupLayout>> = {
             let count = groups.last().map_or(0, |(g, _)| *g as usize + 1);
             (0..count)
-                .map(|g| groups.iter().find(|(i, _)| *i as usize == g).map(|(_, l)| l))
+                .map(|g| {
+                    groups
+                        .iter()
+                        .find(|(i, _)| *i as usize == g)
+                        .map(|(_, l)| l)
+                })
                 .collect()
         };
         let pipeline_layout = self
@@ -337,9 +345,7 @@ impl Gpu {
                         entries.push(wgpu::BindGroupLayoutEntry {
                             binding: slot.binding,
                             visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                            ty: wgpu::BindingType::Sampler(
-                                wgpu::SamplerBindingType::NonFiltering,
-                            ),
+                            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::NonFiltering),
                             count: None,
                         });
                         entries.extend(textures.iter().map(|&(binding, cube)| {

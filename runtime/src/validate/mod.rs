@@ -27,12 +27,17 @@
 //! where a comparison can go either way). The tolerance model is
 //! documented in `docs/tolerances.md`; how to run it in `docs/runtime.md`.
 //!
+//! The module form has no entry points: `module.rs` draws the same plan
+//! through a shader of its user's kind ([`UserShader`]) and holds it to
+//! the same bounds ([`validate_module`]).
+//!
 //! This file holds the targets, the devices and the entry points
 //! ([`validate`], [`validate_scene`]); `plan.rs` places the samples and
 //! states each pixel's expectation, `raster.rs` predicts what the
 //! rasterizer covers and interpolates, `run.rs` draws a plan and checks
 //! it, `report.rs` holds the outcome and `samples.rs` the inputs.
 
+pub mod module;
 pub mod report;
 pub mod samples;
 
@@ -40,7 +45,8 @@ mod plan;
 mod raster;
 mod run;
 
-pub use plan::{Plan, PlanOptions, Probe, TARGET_WIDTH, TILE};
+pub use module::{Camera, UserChoice, UserShader, validate_module, validate_module_source};
+pub use plan::{Agreement, Plan, PlanOptions, Probe, TARGET_WIDTH, TILE};
 pub use raster::{INTERPOLATION_ULPS, interpolation_error};
 
 use crate::{Backend, Gpu, RuntimeError, Shaders, Vertex};

@@ -60,7 +60,9 @@ pub(super) struct Render {
     pub(super) vertices: Vec<Vertex>,
     /// One texture coordinate and tangent per vertex (textured programs only).
     pub(super) surfaces: Vec<crate::Surface>,
-    pub(super) draws: Vec<crate::Draw>,
+    /// Each draw's uniform values and vertices; `run` packs the values
+    /// into the blocks of the shaders it draws with.
+    pub(super) draws: Vec<(Uniforms<f64>, std::ops::Range<u32>)>,
     pub(super) expected: Vec<Expected>,
 }
 
@@ -76,6 +78,26 @@ pub struct Plan {
     /// Triangles dropped because their vertices could not be placed on
     /// pixel corners within the snapping margin.
     pub skipped_triangles: usize,
+}
+
+/// How two reports of one plan compare ([`Plan::agreement`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Agreement {
+    /// Pixels both drew.
+    pub compared: usize,
+    /// Of which, pixels whose two colours one alternative of the bound holds.
+    pub agreed: usize,
+    /// The largest difference of a component between the two.
+    pub max_difference: f64,
+    /// The widest bound of an agreeing component.
+    pub max_width: f64,
+}
+
+impl Agreement {
+    /// Whether every pixel compared agreed, and some were.
+    pub fn all(&self) -> bool {
+        self.compared > 0 && self.agreed == self.compared
+    }
 }
 
 /// How many samples a plan takes and how.
@@ -138,27 +160,89 @@ fn expect(
     (value, bounds::color(program, env, bound_varyings))
 }
 
+/// The samples as the vertex buffer holds them: each attribute the
+/// shaders read in an `f16` format rounded to `f16` (which the GPU then
+/// widens to `f32` exactly), so that the interpreter sees what the GPU sees.
+fn quantized_samples(compiled: &Compiled, samples: &[Sample]) -> Vec<Sample> {
+    let half = |kind| is_half(compiled, kind);
+    let (position, normal) = (
+        half(lightc::abi::AttributeKind::Position),
+        half(lightc::abi::AttributeKind::Normal),
+    );
+    samples
+        .iter()
+        .map(|s| Sample {
+            position: if position {
+                s.position.map(to_half)
+            } else {
+                s.position
+            },
+            normal: if normal {
+                s.normal.map(to_half)
+            } else {
+                s.normal
+            },
+        })
+        .collect()
+}
+
+/// The surfaces as the vertex buffer holds them (see [`quantized_samples`]).
+fn quantized_surfaces(compiled: &Compiled, surfaces: Vec<Surface>) -> Vec<Surface> {
+    let texcoord = is_half(compiled, lightc::abi::AttributeKind::TexCoord);
+    let tangent = is_half(compiled, lightc::abi::AttributeKind::Tangent);
+    surfaces
+        .into_iter()
+        .map(|s| Surface {
+            texcoord: if texcoord {
+                s.texcoord.map(to_half)
+            } else {
+                s.texcoord
+            },
+            tangent: if tangent {
+                s.tangent.map(to_half)
+            } else {
+                s.tangent
+            },
+        })
+        .collect()
+}
+
+fn is_half(compiled: &Compiled, kind: lightc::abi::AttributeKind) -> bool {
+    compiled
+        .interface()
+        .attributes
+        .iter()
+        .any(|&(k, a)| k == kind && a.format.is_half())
+}
+
+/// `x` through `f32` to the nearest `f16`, as the harness writes it.
+fn to_half(x: f64) -> f64 {
+    f64::from(half::f16::from_f32(x as f32).to_f32())
+}
+
 impl Plan {
     /// Plans the checks of `samples` under each uniform set: the points,
-    /// then triangles of consecutive samples.
+    /// then triangles of consecutive samples. Samples whose attributes the
+    /// shaders read in an `f16` format are rounded to `f16` first.
     pub fn new(
         compiled: &Compiled,
         samples: &[Sample],
         uniforms: &[Uniforms<f64>],
         options: PlanOptions,
     ) -> Plan {
+        let samples = quantized_samples(compiled, samples);
         let mut plan = Plan {
-            samples: samples.to_vec(),
-            surfaces: surfaces(samples),
+            surfaces: quantized_surfaces(compiled, surfaces(&samples)),
+            samples,
             uniforms: uniforms.to_vec(),
             renders: Vec::new(),
             skipped_triangles: 0,
         };
         for (u, uniforms) in uniforms.iter().enumerate() {
-            if options.points && !samples.is_empty() {
+            if options.points && !plan.samples.is_empty() {
                 plan.renders.push(plan.points(compiled, u, uniforms));
             }
-            if options.triangles > 0 && samples.len() >= 3 {
+            if options.triangles > 0 && plan.samples.len() >= 3 {
                 let render = plan.triangles(compiled, u, uniforms, options.triangles);
                 plan.renders.push(render);
             }
@@ -192,10 +276,7 @@ impl Plan {
             if textured {
                 render.surfaces.push(runtime_surface(&self.surfaces[i]));
             }
-            render.draws.push(crate::Draw {
-                uniforms: compiled.uniform_bytes(&draw_uniforms),
-                range: i as u32..i as u32 + 1,
-            });
+            render.draws.push((draw_uniforms, i as u32..i as u32 + 1));
             render.expected.push(Expected {
                 probe: Probe::Point { sample: i },
                 uniforms: u,
@@ -263,10 +344,7 @@ impl Plan {
                     .surfaces
                     .extend(vertices.iter().map(|&s| runtime_surface(&self.surfaces[s])));
             }
-            render.draws.push(crate::Draw {
-                uniforms: compiled.uniform_bytes(&draw_uniforms),
-                range: first..first + 3,
-            });
+            render.draws.push((draw_uniforms, first..first + 3));
             let fragments = self.fragments(compiled, &varyings, &at_vertex, &triangle, u, size);
             render.expected.extend(fragments);
         }
@@ -406,6 +484,39 @@ impl Plan {
         p[3][2] = 0.5;
         p[3][3] = 1.0;
         Some(p)
+    }
+
+    /// How two reports of this plan agree, pixel by pixel: a pixel both
+    /// drew agrees when one alternative of its bound holds both colours.
+    pub fn agreement(&self, a: &super::Report, b: &super::Report) -> Agreement {
+        let mut agreement = Agreement::default();
+        let mut k = 0;
+        for render in &self.renders {
+            let mut expected: Vec<&Expected> = render.expected.iter().collect();
+            expected.sort_by_key(|e| e.pixel);
+            for e in expected {
+                let (Some(Some(x)), Some(Some(y))) = (a.values.get(k), b.values.get(k)) else {
+                    k += 1;
+                    continue;
+                };
+                k += 1;
+                agreement.compared += 1;
+                let together = e.bound.alternatives.iter().find(|alt| {
+                    alt.iter()
+                        .zip(x.iter().zip(y))
+                        .all(|(i, (&x, &y))| i.contains(f64::from(x)) && i.contains(f64::from(y)))
+                });
+                agreement.agreed += usize::from(together.is_some());
+                for c in 0..4 {
+                    let difference = (f64::from(x[c]) - f64::from(y[c])).abs();
+                    agreement.max_difference = agreement.max_difference.max(difference);
+                    if let Some(alt) = together {
+                        agreement.max_width = agreement.max_width.max(alt[c].hi - alt[c].lo);
+                    }
+                }
+            }
+        }
+        agreement
     }
 
     /// How many pixels the plan checks (points and fragments).

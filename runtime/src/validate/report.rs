@@ -79,6 +79,13 @@ pub struct Report {
     pub max_bound: f64,
     /// Each point's GPU colour: `(uniform set, sample, rgba)`.
     pub point_values: Vec<(usize, usize, [f32; 4])>,
+    /// Every planned pixel's GPU colour, in the plan's order (`None` where
+    /// nothing was drawn): two reports of one plan compare pixel by pixel
+    /// ([`Plan::agreement`](super::Plan::agreement)).
+    pub values: Vec<Option<[f32; 4]>>,
+    /// What was drawn: `wgsl`, `spirv` or `glsl` (whole shaders), or
+    /// `wgsl module` with the shader it was drawn through.
+    pub label: String,
     /// Pixels where the interpreter itself lay outside the bound: a bug
     /// in the bound model, reported rather than hidden.
     pub model_errors: usize,
@@ -118,6 +125,8 @@ impl Report {
             ambiguous_max_abs: 0.0,
             max_bound: 0.0,
             point_values: Vec::new(),
+            values: Vec::new(),
+            label: target.name().to_owned(),
             model_errors: 0,
             worst: Vec::new(),
         }
@@ -224,7 +233,7 @@ impl Report {
     pub fn summary(&self) -> String {
         let mut line = format!(
             "{:<5} {:<11} samples {:>5} ({} points, {} fragments)  max abs {:.2e}  max ulp {:.0}  ambiguous {} loose {} (max abs {:.2e})  {}",
-            self.target.name(),
+            self.label,
             format!("{:?}", self.shading),
             self.samples,
             self.points,

@@ -4,39 +4,64 @@
 use super::plan::{Probe, Render};
 use super::report::Report;
 use super::{Plan, Target, ValidateError, runtime_textures};
-use crate::{Gpu, Topology};
+use crate::{Depth, Draw, Gpu, Layout, Shaders, Surface, Topology};
 use lightc::{Compiled, Sample};
 
 impl Plan {
-    /// Renders every draw on `gpu` with `target`'s shaders and checks every
-    /// planned pixel, and that nothing else was drawn.
+    /// Renders every draw on `gpu` with `target`'s shaders, read through
+    /// the compiled scene's own [`Layout`] (its ABI's locations, formats
+    /// and bindings), and checks every planned pixel, and that nothing
+    /// else was drawn.
     pub fn run(
         &self,
         compiled: &Compiled,
         gpu: &Gpu,
         target: Target,
     ) -> Result<Report, ValidateError> {
+        if compiled.interface().module.is_some() {
+            return Err(ValidateError::Setup(
+                "the module form has no entry points: validate it through a shader of its \
+                 user's (`validate_module`)"
+                    .into(),
+            ));
+        }
         if target == Target::SpirV && compiled.options().spirv.flip_y {
             return Err(ValidateError::Setup(
                 "SPIR-V emitted with --spirv-flip-y is for a positive viewport height; wgpu flips with a negative one".into(),
             ));
         }
         let shaders = target.shaders(compiled)?;
+        let layout = Layout::of(compiled.interface())?;
         let mut report = Report::new(target, compiled.scene().shading);
+        self.draw_and_check(
+            compiled,
+            gpu,
+            &shaders,
+            &layout,
+            &|u| compiled.draw_bytes(u),
+            &mut report,
+        )?;
+        Ok(report)
+    }
+
+    /// Draws every render with `shaders` through `layout`, each draw's
+    /// uniform bytes from `pack`, and checks every planned pixel.
+    pub(super) fn draw_and_check(
+        &self,
+        compiled: &Compiled,
+        gpu: &Gpu,
+        shaders: &Shaders,
+        layout: &Layout,
+        pack: &dyn Fn(&lightc::interp::Uniforms<f64>) -> Vec<u8>,
+        report: &mut Report,
+    ) -> Result<(), ValidateError> {
         let textures = runtime_textures(compiled.program());
+        let reads_surfaces = layout.buffers.iter().any(|b| b.reads_surfaces());
         let mut pipelines: Vec<(Topology, crate::Pipeline)> = Vec::new();
         for render in &self.renders {
             if !pipelines.iter().any(|(t, _)| *t == render.topology) {
-                let pipeline = if textures.is_empty() {
-                    gpu.pipeline(&shaders, render.topology)?
-                } else {
-                    gpu.textured_pipeline_for(
-                        &shaders,
-                        render.topology,
-                        crate::Depth::Off,
-                        &textures,
-                    )?
-                };
+                let pipeline =
+                    gpu.pipeline_for(shaders, layout, render.topology, Depth::Off, &textures)?;
                 pipelines.push((render.topology, pipeline));
             }
             let pipeline = &pipelines
@@ -44,20 +69,34 @@ impl Plan {
                 .find(|(t, _)| *t == render.topology)
                 .expect("built above")
                 .1;
+            let surfaces = match (reads_surfaces, render.surfaces.is_empty()) {
+                (false, _) => Vec::new(),
+                // A user shader may read a texture coordinate the scene does not.
+                (true, true) => vec![Surface::default(); render.vertices.len()],
+                (true, false) => render.surfaces.clone(),
+            };
+            let draws: Vec<Draw> = render
+                .draws
+                .iter()
+                .map(|(uniforms, range)| Draw {
+                    uniforms: pack(uniforms),
+                    range: range.clone(),
+                })
+                .collect();
             let frame = gpu.textured_frame(
                 pipeline,
                 render.size,
                 &render.vertices,
-                &render.surfaces,
+                &surfaces,
                 None,
-                &render.draws,
+                &draws,
                 &textures,
             )?;
             gpu.draw(&frame, 1)?;
             let pixels = gpu.read(&frame)?;
-            self.check(render, &pixels, &mut report);
+            self.check(render, &pixels, report);
         }
-        Ok(report)
+        Ok(())
     }
 
     fn check(&self, render: &Render, pixels: &[[f32; 4]], report: &mut Report) {
@@ -81,8 +120,10 @@ impl Plan {
                         if !on_edge {
                             report.missing(describe(&e.probe, &self.samples, e.uniforms));
                         }
+                        report.values.push(None);
                         continue;
                     }
+                    report.values.push(Some(rgba));
                     let point = match e.probe {
                         Probe::Point { sample } => Some((e.uniforms, sample)),
                         Probe::Fragment { .. } => None,

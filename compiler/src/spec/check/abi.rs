@@ -382,7 +382,7 @@ fn scope_names(
             ));
         }
         Form::Module => {
-            for function in ["shade", "vertex", "fragment"] {
+            for function in ["shade", "normal", "vertex", "fragment"] {
                 names.push((
                     Some("abi.prefix"),
                     format!("{}_{function}", abi.prefix),
