@@ -44,7 +44,10 @@ pub fn render(error: &anyhow::Error) -> String {
     if let Some(e) = error.downcast_ref::<lightc::Error>() {
         return match e {
             lightc::Error::Spec(spec) => spec.to_string(),
-            lightc::Error::Emit(emit @ lightc::EmitError::Unsupported { .. }) => {
+            lightc::Error::Emit(
+                emit @ (lightc::EmitError::Unsupported { .. }
+                | lightc::EmitError::ModuleForm { .. }),
+            ) => {
                 format!("error: {emit}")
             }
             other => format!("error: internal compiler error, please report it: {other}"),
@@ -52,7 +55,9 @@ pub fn render(error: &anyhow::Error) -> String {
     }
     if let Some(emit) = error.downcast_ref::<lightc::EmitError>() {
         return match emit {
-            lightc::EmitError::Unsupported { .. } => format!("error: {emit}"),
+            lightc::EmitError::Unsupported { .. } | lightc::EmitError::ModuleForm { .. } => {
+                format!("error: {emit}")
+            }
             other => format!("error: internal compiler error, please report it: {other}"),
         };
     }

@@ -5,13 +5,19 @@ use std::path::Path;
 
 use lightc::{Compiled, Options, SpirvOptions, Stage};
 
-use crate::args::{CompileArgs, Target, specialize};
+use crate::args::{CompileArgs, FormArg, Target, specialize};
 use crate::error::usage;
 use crate::io;
 
 /// Compiles the spec and writes the target.
 pub fn run(args: CompileArgs) -> anyhow::Result<()> {
     let (target, stage) = target_and_stage(&args)?;
+    if args.form == FormArg::Module && target != Target::Wgsl {
+        return Err(usage(
+            "the module form (--form module) is WGSL only: SPIR-V and GLSL have whole shaders \
+             only; give --target wgsl, or leave out --form",
+        ));
+    }
     let options = Options {
         spirv: SpirvOptions {
             flip_y: args.spirv_flip_y,

@@ -119,6 +119,11 @@ pub struct ModuleFunction {
     pub name: String,
     /// Its arguments, in order.
     pub params: Vec<Port>,
+    /// Their names: each port's own ([`Port::name`]), or `STAGE_NAME`
+    /// (`vertex_normal_eye`, `fragment_position_eye`) where an earlier
+    /// function of the module has an argument of that name (naga's WGSL
+    /// writer names every argument of a module in one scope).
+    pub names: Vec<String>,
     /// What it returns.
     pub returns: Returns,
 }
@@ -129,7 +134,8 @@ impl ModuleFunction {
         let params: Vec<String> = self
             .params
             .iter()
-            .map(|p| format!("{}: {}", p.name(), p.wgsl_type()))
+            .zip(&self.names)
+            .map(|(p, name)| format!("{name}: {}", p.wgsl_type()))
             .collect();
         let returns = match self.returns {
             Returns::Color => "vec4<f32>",

@@ -30,13 +30,14 @@ pub enum EmitError {
     Disassembly(String),
     /// The module form is WGSL only.
     #[error(
-        "the module form is WGSL only: naga's {target} writer writes one entry point's \
-         shader per call and has no module without entry points; allowed: `--target wgsl` \
-         with `--form module`, or whole shaders (`--form whole`) for {target}"
+        "the module form is WGSL only: {reason}; allowed: `--target wgsl` with \
+         `--form module`, or whole shaders (`--form whole`) for {target}"
     )]
     ModuleForm {
         /// The target asked for.
         target: &'static str,
+        /// Why the target has no module form.
+        reason: &'static str,
     },
     /// The scene's accuracy tier cannot be expressed in this target.
     #[error(
@@ -197,7 +198,11 @@ fn module_header(lowered: &Lowered, functions: &abi::ModuleInterface) -> String 
 pub fn spirv(lowered: &Lowered, options: SpirvOptions) -> Result<Vec<u32>, EmitError> {
     use naga::back::spv::WriterFlags;
     if lowered.interface.module.is_some() {
-        return Err(EmitError::ModuleForm { target: "SPIR-V" });
+        return Err(EmitError::ModuleForm {
+            target: "SPIR-V",
+            reason: "a SPIR-V module without entry points needs the `Linkage` capability, \
+                     which Vulkan does not accept and naga's SPIR-V writer does not write",
+        });
     }
     // `PointSize = 1` in the vertex stage: Vulkan leaves the size of a
     // point undefined when the last pre-rasterisation stage does not write
@@ -276,6 +281,13 @@ pub fn spirv_disassemble(words: &[u32]) -> Result<String, EmitError> {
 /// versions that allow it (420 and up, ES 310 and up).
 pub fn glsl(lowered: &Lowered, version: GlslVersion, stage: Stage) -> Result<String, EmitError> {
     use naga::back::glsl;
+    let Some((vertex_entry, fragment_entry)) = &lowered.interface.entry_points else {
+        return Err(EmitError::ModuleForm {
+            target: "GLSL",
+            reason: "naga's GLSL writer writes one entry point's shader per call, as \
+                     `void main()`; GLSL has no modules, so it has whole shaders only",
+        });
+    };
     if lowered.half {
         return Err(EmitError::Unsupported {
             tier: "Half",
@@ -286,9 +298,6 @@ pub fn glsl(lowered: &Lowered, version: GlslVersion, stage: Stage) -> Result<Str
                       or `accuracy: Exact`, `Fast` or `Approximate` for GLSL",
         });
     }
-    let Some((vertex_entry, fragment_entry)) = &lowered.interface.entry_points else {
-        return Err(EmitError::ModuleForm { target: "GLSL" });
-    };
     // Uniform buffers and textures each count from 0, groups in order and
     // bindings in order within each, as wgpu's GL backend numbers them
     // (`docs/abi.md`); the sampler is folded into each `sampler2D`.

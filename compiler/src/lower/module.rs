@@ -105,15 +105,30 @@ impl Cx<'_> {
         }
     }
 
-    /// Declares the arguments of `params` on `f`.
-    fn arguments(&self, f: &mut FunctionLowerer<'_>, params: &[Port]) {
+    /// Declares the arguments of `params` on `f`, a function of `stage`,
+    /// and returns their names: each port's own, or `STAGE_NAME` when an
+    /// earlier function took it (naga's WGSL writer names arguments in one
+    /// scope for the whole module and would append `_1`).
+    fn arguments(&self, f: &mut FunctionLowerer<'_>, params: &[Port], stage: &str) -> Vec<String> {
+        let mut names = Vec::new();
         for &port in params {
+            let taken = self
+                .functions
+                .iter()
+                .any(|function| function.names.iter().any(|n| n == port.name()));
+            let name = if taken {
+                format!("{stage}_{}", port.name())
+            } else {
+                port.name().to_owned()
+            };
             f.function.arguments.push(FunctionArgument {
-                name: Some(port.name().into()),
+                name: Some(name.clone()),
                 ty: self.port_type(port),
                 binding: None,
             });
+            names.push(name);
         }
+        names
     }
 
     fn push(&mut self, function: naga::Function, interface: ModuleFunction) {
@@ -133,7 +148,7 @@ impl Cx<'_> {
         }
         let depends = dependencies(program);
         let mut f = self.lowerer();
-        self.arguments(&mut f, &params);
+        let names = self.arguments(&mut f, &params, "fragment");
         let index_of = |port: Port| params.iter().position(|&p| p == port).map(|i| i as u32);
         for v in program.varyings() {
             let Expr::Varying(inner) = program.node(v).expr else {
@@ -166,6 +181,7 @@ impl Cx<'_> {
             ModuleFunction {
                 name,
                 params,
+                names,
                 returns: Returns::Color,
             },
         );
@@ -186,7 +202,7 @@ impl Cx<'_> {
                 _ => None,
             });
         let mut f = self.lowerer();
-        self.arguments(&mut f, &[Port::NormalEye]);
+        let names = self.arguments(&mut f, &[Port::NormalEye], "vertex");
         if let Some(cut) = cut {
             f.bind_argument(cut, 0);
         }
@@ -210,6 +226,7 @@ impl Cx<'_> {
             ModuleFunction {
                 name,
                 params: vec![Port::NormalEye],
+                names,
                 returns: Returns::Normal,
             },
         );
@@ -245,7 +262,7 @@ impl Cx<'_> {
         let params = [Port::PositionEye, Port::NormalEye];
         let colors_ty = (colors.len() == 2).then(|| self.colors_type());
         let mut f = self.lowerer();
-        self.arguments(&mut f, &params);
+        let names = self.arguments(&mut f, &params, "vertex");
         for (node, index) in [(eye, 0), (normal, 1)] {
             if let Some(node) = node {
                 f.bind_argument(node, index);
@@ -274,6 +291,7 @@ impl Cx<'_> {
             ModuleFunction {
                 name: vertex_name,
                 params: params.to_vec(),
+                names,
                 returns,
             },
         );
@@ -288,7 +306,7 @@ impl Cx<'_> {
             params.push(Port::PositionEye);
         }
         let mut f = self.lowerer();
-        self.arguments(&mut f, &params);
+        let names = self.arguments(&mut f, &params, "fragment");
         for (k, &(v, _)) in colors.iter().enumerate() {
             f.bind_argument(v, k as u32);
         }
@@ -307,6 +325,7 @@ impl Cx<'_> {
             ModuleFunction {
                 name,
                 params,
+                names,
                 returns: Returns::Color,
             },
         );
