@@ -36,7 +36,7 @@ use crate::{Options, Scene, SpecError};
 #[derive(Clone, Debug)]
 pub struct Builder {
     inputs: Vec<Input>,
-    /// `None`: each spec's [`Target::defaults_for`] its tier.
+    /// `None`: [`Target::defaults`]: WGSL alone with the wgpu items.
     targets: Option<Vec<Target>>,
     out_dir: Option<PathBuf>,
     options: Options,
@@ -142,8 +142,8 @@ impl Generated {
 }
 
 impl Builder {
-    /// A builder with no specs, every target ([`Target::DEFAULT`]), the wgpu
-    /// items on, and output to `OUT_DIR`.
+    /// A builder with no specs, WGSL alone, the wgpu items on, and output
+    /// to `OUT_DIR`.
     pub fn new() -> Builder {
         Builder::default()
     }
@@ -179,8 +179,10 @@ impl Builder {
         self
     }
 
-    /// The shaders each module embeds (default: [`Target::DEFAULT`], less
-    /// GLSL for a spec in the `Half` tier: [`Target::defaults_for`]).
+    /// The shaders each module embeds (default: WGSL alone with the wgpu
+    /// items, which is what a wgpu program uses; without them
+    /// [`Target::DEFAULT`], less GLSL for a spec in the `Half` tier:
+    /// [`Target::defaults`]).
     pub fn targets(mut self, targets: &[Target]) -> Builder {
         self.targets = Some(targets.to_vec());
         self
@@ -193,9 +195,17 @@ impl Builder {
         self
     }
 
-    /// The compile options (SPIR-V's y flip, the specialisation level).
+    /// The compile options (SPIR-V's y flip, the specialisation level,
+    /// the form).
     pub fn options(mut self, options: Options) -> Builder {
         self.options = options;
+        self
+    }
+
+    /// Whole shaders (the default), or the module form: the lighting as
+    /// WGSL functions for a renderer's own shaders (`docs/abi.md`).
+    pub fn form(mut self, form: crate::abi::Form) -> Builder {
+        self.options.form = form;
         self
     }
 
@@ -278,10 +288,9 @@ impl Builder {
             let compiled = crate::compile(&scene, &self.options).map_err(internal)?;
             let options = BindingsOptions {
                 wgpu: self.wgpu,
-                targets: self
-                    .targets
-                    .clone()
-                    .unwrap_or_else(|| Target::defaults_for(compiled.scene().accuracy)),
+                targets: self.targets.clone().unwrap_or_else(|| {
+                    Target::defaults(self.wgpu, self.options.form, compiled.scene().accuracy)
+                }),
                 source_name,
             };
             let text = crate::bindings::rust_module(&compiled, &options)

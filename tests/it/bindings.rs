@@ -34,13 +34,73 @@ pub struct Module {
     pub new: fn() -> Vec<u8>,
 }
 
+/// One module generated under a random ABI with its wgpu items, as
+/// `tests/build.rs` lists it: what its items say, and what lightc's
+/// interface says they should.
+pub struct AbiModule {
+    /// The module's name: `STEM_whole_abi` or `STEM_module_abi`.
+    pub name: &'static str,
+    /// The spec's file name in `specs/`.
+    pub spec: &'static str,
+    /// Whether it is the module form.
+    pub module_form: bool,
+    /// The module's `WGSL`.
+    pub wgsl: &'static str,
+    /// What lightc wrote for the same scene when the build ran.
+    pub lightc_wgsl: &'static str,
+    /// Each group's `*bind_group_layout_entries()` bindings, as the module says.
+    pub groups: fn() -> Vec<(u32, Vec<u32>)>,
+    /// Each group's resources' bindings, as the interface says.
+    pub expected_groups: &'static [(u32, &'static [u32])],
+    /// `VERTEX_STRIDE` and each of `VERTEX_ATTRIBUTES`' location and offset.
+    pub vertex: fn() -> Option<(u64, Vec<(u32, u64)>)>,
+    /// The position's and normal's locations and offsets, as the interface says.
+    pub expected_vertex: &'static [(u32, u64)],
+}
+
 #[allow(
     dead_code,
     reason = "each module's items are used by some tests, not all"
 )]
 mod generated {
-    use super::Module;
+    use super::{AbiModule, Module};
     include!(concat!(env!("OUT_DIR"), "/bindings_index.rs"));
+}
+
+/// The wgpu items of every module generated under a random ABI compile
+/// (this binary holds them) and say what lightc's interface says: each
+/// group's entries at the chosen bindings, the attributes at the chosen
+/// locations and offsets; their `WGSL` is what lightc compiles.
+#[test]
+fn modules_under_random_abis_bind_what_the_interface_says() {
+    assert_eq!(
+        generated::WITH_ABI.len(),
+        2 * lightc_tests::spec_paths().len()
+    );
+    for module in generated::WITH_ABI {
+        assert_eq!(module.wgsl, module.lightc_wgsl, "{}", module.name);
+        let expected: Vec<(u32, Vec<u32>)> = module
+            .expected_groups
+            .iter()
+            .map(|(g, b)| (*g, b.to_vec()))
+            .collect();
+        assert_eq!(
+            (module.groups)(),
+            expected,
+            "{} ({})",
+            module.name,
+            module.spec
+        );
+        match (module.vertex)() {
+            Some((stride, attributes)) => {
+                assert!(!module.module_form);
+                assert_eq!(attributes, module.expected_vertex, "{}", module.name);
+                let last = module.expected_vertex.last().map_or(0, |a| a.1);
+                assert!(stride > last, "{}", module.name);
+            }
+            None => assert!(module.module_form, "{}", module.name),
+        }
+    }
 }
 
 fn scene_of(module: &Module) -> Scene {
@@ -148,8 +208,11 @@ fn generation_is_deterministic_and_is_what_the_build_wrote() {
                 .unwrap();
         assert_eq!(text, written, "{}", module.name);
 
+        // The default embeds WGSL alone: what a wgpu program uses.
+        assert_eq!(BindingsOptions::default().targets, [Target::Wgsl]);
         let mut full = BindingsOptions {
             source_name: Some(module.spec.into()),
+            targets: Target::DEFAULT.to_vec(),
             ..BindingsOptions::default()
         };
         let half = compiled.scene().accuracy == lightc::Accuracy::Half;
@@ -172,6 +235,14 @@ fn generation_is_deterministic_and_is_what_the_build_wrote() {
             "pub const GLSL_330_FRAGMENT: &str",
             "pub const fn vertex_buffer_layout()",
             "pub const fn bind_group_layout_entries()",
+            "pub fn create_shader_module(device: &wgpu::Device) -> wgpu::ShaderModule",
+            "pub fn create_bind_group_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout",
+            "pub fn create_bind_group(\n    device: &wgpu::Device,\n    uniforms: &wgpu::Buffer,\n",
+            "pub fn create_pipeline_layout(device: &wgpu::Device) -> wgpu::PipelineLayout",
+            "pub fn vertex_state(module: &wgpu::ShaderModule) -> wgpu::VertexState<'_>",
+            "pub fn fragment_state<'a>(",
+            "pub fn create_uniform_buffer(device: &wgpu::Device) -> wgpu::Buffer",
+            "#[allow(dead_code, reason = \"a program uses some of these items, not all\")]\nmod generated {\n",
         ] {
             if half && item.contains("GLSL") {
                 assert!(!a.contains(item), "{}: {item}", module.name);

@@ -8,10 +8,15 @@ use crate::io;
 
 /// Writes the module.
 pub fn run(args: BindingsArgs) -> anyhow::Result<()> {
-    let compiled = io::compile(&args.spec, &Options::default())?;
-    // No --target: every target the scene's tier compiles to.
+    let options = Options {
+        form: args.form.into(),
+        ..Options::default()
+    };
+    let compiled = io::compile(&args.spec, &options)?;
+    // No --target: WGSL alone with the wgpu items (and for the module
+    // form), else every target the scene's tier compiles to.
     let targets = if args.targets.is_empty() {
-        Embed::defaults_for(compiled.scene().accuracy)
+        Embed::defaults(!args.no_wgpu, options.form, compiled.scene().accuracy)
             .into_iter()
             .map(|t| match t {
                 Embed::Glsl(_) => Embed::Glsl(args.glsl_version),

@@ -4,11 +4,10 @@
 
 use super::literal::f32_array;
 use super::template::render;
-use crate::abi;
-use crate::ir::{Expr, Input};
 use crate::{Compiled, ir};
 
 const TEXTURES: &str = include_str!("templates/textures.rs.in");
+const SURFACE_CONSTS: &str = include_str!("templates/surface_consts.rs.in");
 const TANGENT: &str = include_str!("templates/tangent.rs.in");
 const TEXTURE: &str = include_str!("templates/texture.rs.in");
 const TEXTURE_2D_DOC: &str = include_str!("templates/texture_2d_doc.rs.in");
@@ -23,22 +22,47 @@ pub(super) fn textures(compiled: &Compiled) -> String {
     if textures.is_empty() {
         return String::new();
     }
-    let tangent = if uses_tangent(compiled) {
-        render(TANGENT, &[("location", &abi::TANGENT_LOCATION.to_string())])
-    } else {
-        String::new()
-    };
-    let stride = if uses_tangent(compiled) { "24" } else { "8" };
     let items: String = textures.iter().map(texture).collect();
+    let slot = compiled.abi().textures;
     render(
         TEXTURES,
         &[
-            ("tangent", &tangent),
-            ("texcoord_location", &abi::TEXCOORD_LOCATION.to_string()),
-            ("surface_stride", stride),
-            ("textures_group", &abi::TEXTURES_GROUP.to_string()),
-            ("sampler_binding", &abi::SAMPLER_BINDING.to_string()),
+            ("surface_consts", &surface_consts(compiled)),
+            ("textures_group", &slot.group.to_string()),
+            ("sampler_binding", &slot.sampler.to_string()),
             ("textures", &items),
+        ],
+    )
+}
+
+/// The second vertex buffer's locations and stride, for whole shaders
+/// that read the texture coordinate; empty otherwise.
+fn surface_consts(compiled: &Compiled) -> String {
+    if !uses_texcoord(compiled) {
+        return String::new();
+    }
+    let attributes = compiled.abi().attributes;
+    let (texcoord, tangent) = (attributes.texcoord, attributes.tangent);
+    let mut stride = texcoord.format.size();
+    let tangent = if uses_tangent(compiled) {
+        stride += tangent.format.size();
+        render(
+            TANGENT,
+            &[
+                ("format", tangent.format.name()),
+                ("location", &tangent.location.to_string()),
+            ],
+        )
+    } else {
+        String::new()
+    };
+    render(
+        SURFACE_CONSTS,
+        &[
+            ("tangent", &tangent),
+            ("texcoord_format", texcoord.format.name()),
+            ("texcoord_location", &texcoord.location.to_string()),
+            ("surface_stride", &stride.to_string()),
         ],
     )
 }
@@ -73,7 +97,21 @@ fn texture(texture: &ir::Texture) -> String {
     )
 }
 
-/// Whether the shaders read the tangent attribute (a normal map).
+/// Whether the vertex stage declares the tangent attribute (a normal or
+/// bump map, in whole shaders).
 pub(super) fn uses_tangent(compiled: &Compiled) -> bool {
-    compiled.program().uses(&Expr::Input(Input::Tangent))
+    declares(compiled, crate::abi::AttributeKind::Tangent)
+}
+
+/// Whether the vertex stage declares the texture coordinate.
+pub(super) fn uses_texcoord(compiled: &Compiled) -> bool {
+    declares(compiled, crate::abi::AttributeKind::TexCoord)
+}
+
+fn declares(compiled: &Compiled, kind: crate::abi::AttributeKind) -> bool {
+    compiled
+        .interface()
+        .attributes
+        .iter()
+        .any(|&(k, _)| k == kind)
 }

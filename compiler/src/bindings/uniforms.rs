@@ -5,7 +5,7 @@
 use super::literal::{f32_array, f32_literal};
 use super::template::{doc, render};
 use crate::Compiled;
-use crate::abi::{self, UniformMember};
+use crate::abi::UniformMember;
 use crate::interp::Uniforms;
 use crate::ir::Uniform;
 use crate::spec::schema::Range;
@@ -20,6 +20,7 @@ const RANGE_CHECK: &str = include_str!("templates/range_check.rs.in");
 const FINITE_CHECK: &str = include_str!("templates/finite_check.rs.in");
 const HELPERS: &str = include_str!("templates/helpers.rs.in");
 const COS_DEGREES: &str = include_str!("templates/cos_degrees.rs.in");
+const TRANSFORM_METHODS: &str = include_str!("templates/transform_methods.rs.in");
 
 // One line per member (or padding field) of the block, in these places.
 
@@ -55,8 +56,14 @@ pub(super) fn uniforms(compiled: &Compiled) -> String {
         end = member.offset + member.size;
         let (rust_type, size) = field_type(member.uniform);
         assert_eq!(size, member.size, "the field type of {}", member.name);
-        let name = member.name.as_str();
-        let name_literal = format!("{name:?}");
+        // The Rust field is the member's name before the ABI's prefix, so
+        // that the setters' names do not depend on it; `MEMBERS` names the
+        // shader's member.
+        let name = member
+            .name
+            .strip_prefix(compiled.abi().uniforms.member_prefix.as_str())
+            .expect("every member starts with the prefix");
+        let name_literal = format!("{:?}", member.name);
         let offset = member.offset.to_string();
         let table_row = [
             ("name", name),
@@ -84,7 +91,7 @@ pub(super) fn uniforms(compiled: &Compiled) -> String {
         ));
         if let Uniform::Param { index, .. } = member.uniform {
             let param = compiled.params()[usize::from(index)];
-            assert_eq!(param.ident(), member.name, "parameter {index}'s name");
+            assert_eq!(param.ident(), name, "parameter {index}'s name");
             parameters.push_str(&parameter(compiled.scene(), param));
         }
     }
@@ -95,10 +102,30 @@ pub(super) fn uniforms(compiled: &Compiled) -> String {
         let value = format!("[0; {bytes}]");
         values.push_str(&render(VALUE, &[("name", name), ("value", &value)]));
     }
+    let transforms = layout.index_of(Uniform::ModelView).is_some();
+    let new_doc = if transforms {
+        "    /// The spec's values: its `model_view` with the normal matrix, an identity\n    /// projection, and every runtime parameter's value from the spec.\n"
+    } else {
+        "    /// The spec's values: every runtime parameter's value from the spec.\n"
+    };
+    let interface = compiled.interface();
+    let block = interface
+        .uniforms()
+        .expect("a block with members is declared");
     let block = render(
         UNIFORMS,
         &[
-            ("shader_name", abi::TRANSFORMS),
+            (
+                "shader_name",
+                interface.uniform_struct.as_deref().unwrap_or_default(),
+            ),
+            ("group", &block.slot.group.to_string()),
+            ("binding", &block.slot.binding.to_string()),
+            ("new_doc", new_doc),
+            (
+                "transform_methods",
+                if transforms { TRANSFORM_METHODS } else { "" },
+            ),
             ("size", &layout.size.to_string()),
             ("table", &table),
             ("fields", &fields),

@@ -1,13 +1,30 @@
-//! The wgpu items: the vertex buffer layouts and the bind group layout
-//! entries (and, for a textured scene, the surface buffer, the texture
-//! format, the sampler and the texture group's entries).
+//! The wgpu items: for whole shaders the vertex buffer layouts,
+//! `create_shader_module`, `vertex_state`, `fragment_state` and
+//! `create_pipeline_layout`; for both forms each bind group's layout
+//! entries, layout and `create_*bind_group`, the uniform buffer, and for a
+//! textured scene the texture format and the sampler.
+//!
+//! A bind group's functions are named after what it holds: the group of
+//! lightc's uniform block has `bind_group_layout_entries`,
+//! `create_bind_group_layout` and `create_bind_group`; a group without it
+//! but with the application's transforms takes `transforms_` after
+//! `create_`, and a group of textures alone `texture_`.
 
+use super::literal::string_literal;
 use super::template::{doc, render};
-use super::textures::uses_tangent;
+use super::textures::{uses_tangent, uses_texcoord};
 use crate::Compiled;
+use crate::abi::{Resource, ResourceKind};
 
 const WGPU: &str = include_str!("templates/wgpu.rs.in");
+const SHADER_MODULE: &str = include_str!("templates/shader_module.rs.in");
+const UNIFORM_BUFFER: &str = include_str!("templates/uniform_buffer.rs.in");
+const BIND_GROUP: &str = include_str!("templates/bind_group.rs.in");
+const BUFFER_ENTRY: &str = include_str!("templates/buffer_entry.rs.in");
+const SAMPLER_ENTRY: &str = include_str!("templates/sampler_entry.rs.in");
+const BIND_ENTRY: &str = include_str!("templates/bind_entry.rs.in");
 const WGPU_TEXTURES: &str = include_str!("templates/wgpu_textures.rs.in");
+const SURFACE_ITEMS: &str = include_str!("templates/surface_items.rs.in");
 const VERTEX_ATTRIBUTES: &str = include_str!("templates/vertex_attributes.rs.in");
 const VERTEX_ATTRIBUTE: &str = include_str!("templates/vertex_attribute.rs.in");
 const VERTEX_BUFFER_LAYOUT: &str = include_str!("templates/vertex_buffer_layout.rs.in");
@@ -15,23 +32,89 @@ const TEXTURE_ENTRY: &str = include_str!("templates/texture_entry.rs.in");
 
 /// The doc of `SURFACE_ATTRIBUTES`, one attribute.
 const SURFACE_DOC: &str =
-    "The second vertex buffer's attribute: `Float32x2` at [`TEXCOORD_LOCATION`].";
+    "The second vertex buffer's attribute: the texture coordinate at [`TEXCOORD_LOCATION`].";
 /// The doc of `SURFACE_ATTRIBUTES` with the tangent.
-const SURFACE_DOC_TANGENT: &str = "The second vertex buffer's attributes: `Float32x2` at [`TEXCOORD_LOCATION`],\nthen `Float32x4` at [`TANGENT_LOCATION`].";
+const SURFACE_DOC_TANGENT: &str = "The second vertex buffer's attributes: the texture coordinate at\n[`TEXCOORD_LOCATION`], then the tangent at [`TANGENT_LOCATION`].";
 
 /// A vertex buffer's attributes: a `wgpu::VertexFormat` variant, the byte
 /// offset and the location constant of each.
 type Attributes<'a> = &'a [(&'a str, u32, &'a str)];
 
-/// The wgpu items, and those of the textures for a textured scene.
-pub(super) fn wgpu_items(compiled: &Compiled) -> String {
+/// The wgpu items; `embeds_wgsl` says whether `WGSL` is there for
+/// `create_shader_module` to use.
+pub(super) fn wgpu_items(compiled: &Compiled, embeds_wgsl: bool) -> String {
+    let label = string_literal("lightc");
+    let mut out = String::new();
+    if compiled.interface().module.is_none() {
+        out.push_str(&vertex_items(compiled, embeds_wgsl, &label));
+    }
+    for group in compiled.interface().groups() {
+        out.push_str(&bind_group(compiled, group));
+    }
+    if compiled.interface().uniforms().is_some() {
+        out.push_str(&render(UNIFORM_BUFFER, &[("label", &label)]));
+    }
+    out + &texture_items(compiled)
+}
+
+/// The name a group's functions take after `create_`, from what it holds.
+fn role(resources: &[&Resource]) -> &'static str {
+    let has = |pick: fn(ResourceKind) -> bool| resources.iter().any(|r| pick(r.kind));
+    if has(|k| matches!(k, ResourceKind::Uniforms { .. })) {
+        ""
+    } else if has(|k| k == ResourceKind::Transforms) {
+        "transforms_"
+    } else {
+        "texture_"
+    }
+}
+
+/// The vertex attributes and buffers, the shader module, the stages and
+/// the pipeline layout of whole shaders.
+fn vertex_items(compiled: &Compiled, embeds_wgsl: bool, label: &str) -> String {
+    let abi = compiled.abi();
+    let (position, normal) = (abi.attributes.position, abi.attributes.normal);
     let attributes = [
-        ("Float32x3", 0, "POSITION_LOCATION"),
-        ("Float32x3", 12, "NORMAL_LOCATION"),
+        (position.format.name(), 0, "POSITION_LOCATION"),
+        (
+            normal.format.name(),
+            position.format.size(),
+            "NORMAL_LOCATION",
+        ),
     ];
-    let vertex = render(
+    let textured = uses_texcoord(compiled);
+    let mut buffers = String::from("    Some(vertex_buffer_layout()),\n");
+    if textured {
+        buffers.push_str("    Some(surface_buffer_layout()),\n");
+    }
+    let interface = compiled.interface();
+    let groups = interface.groups();
+    let mut layouts = String::new();
+    let mut refs = Vec::new();
+    let mut groups_doc = Vec::new();
+    for g in 0..=groups.last().copied().unwrap_or(0) {
+        if groups.contains(&g) {
+            let resources: Vec<&Resource> = interface.group(g).collect();
+            let role = role(&resources);
+            layouts.push_str(&format!(
+                "    let group_{g} = create_{role}bind_group_layout(device);\n"
+            ));
+            refs.push(format!("Some(&group_{g})"));
+            groups_doc.push(format!("group {g}: {}", what(&resources)));
+        } else {
+            refs.push("None".into());
+        }
+    }
+    let shader_module = if embeds_wgsl {
+        render(SHADER_MODULE, &[("label", label)])
+    } else {
+        String::new()
+    };
+    render(
         WGPU,
         &[
+            ("position_format", position.format.name()),
+            ("normal_format", normal.format.name()),
             (
                 "vertex_attributes",
                 &vertex_attributes("VERTEX_ATTRIBUTES", &attributes),
@@ -40,9 +123,121 @@ pub(super) fn wgpu_items(compiled: &Compiled) -> String {
                 "vertex_buffer_layout",
                 &vertex_buffer_layout("vertex_buffer_layout", "VERTEX_STRIDE", "VERTEX_ATTRIBUTES"),
             ),
+            (
+                "surface_doc",
+                if textured {
+                    ", then [`surface_buffer_layout`]"
+                } else {
+                    ""
+                },
+            ),
+            ("buffer_count", if textured { "2" } else { "1" }),
+            ("buffers", &buffers),
+            ("shader_module", &shader_module),
+            ("label", label),
+            ("groups_doc", &groups_doc.join("; ")),
+            ("layouts", &layouts),
+            ("layout_refs", &refs.join(", ")),
         ],
-    );
-    vertex + &texture_items(compiled)
+    )
+}
+
+/// What a group holds, in words.
+fn what(resources: &[&Resource]) -> String {
+    let parts: Vec<String> = resources
+        .iter()
+        .map(|r| match r.kind {
+            ResourceKind::Uniforms { .. } => "the uniform block".to_owned(),
+            ResourceKind::Transforms => "the transforms struct".to_owned(),
+            ResourceKind::Sampler => "the sampler".to_owned(),
+            ResourceKind::Texture { index, .. } => format!("texture {index}"),
+        })
+        .collect();
+    parts.join(", ")
+}
+
+/// One bind group's layout entries, layout and bind group.
+fn bind_group(compiled: &Compiled, group: u32) -> String {
+    let resources: Vec<&Resource> = compiled.interface().group(group).collect();
+    let textures = &compiled.program().textures;
+    let mut entries = String::new();
+    let mut params = String::new();
+    let mut bind_entries = String::new();
+    let mut described = Vec::new();
+    for resource in &resources {
+        let (binding, resource_expr, param) = match resource.kind {
+            ResourceKind::Uniforms { .. } => {
+                entries.push_str(&render(
+                    BUFFER_ENTRY,
+                    &[("binding", "UNIFORMS_BINDING"), ("size", "UNIFORMS_SIZE")],
+                ));
+                described.push("the uniform block at [`UNIFORMS_BINDING`]".to_owned());
+                (
+                    "UNIFORMS_BINDING".to_owned(),
+                    "uniforms.as_entire_binding()".to_owned(),
+                    "    uniforms: &wgpu::Buffer,\n".to_owned(),
+                )
+            }
+            ResourceKind::Transforms => {
+                entries.push_str(&render(
+                    BUFFER_ENTRY,
+                    &[
+                        ("binding", "TRANSFORMS_BINDING"),
+                        ("size", "TRANSFORMS_SIZE"),
+                    ],
+                ));
+                described.push("the transforms struct at [`TRANSFORMS_BINDING`]".to_owned());
+                (
+                    "TRANSFORMS_BINDING".to_owned(),
+                    "transforms.as_entire_binding()".to_owned(),
+                    "    transforms: &wgpu::Buffer,\n".to_owned(),
+                )
+            }
+            ResourceKind::Sampler => {
+                entries.push_str(SAMPLER_ENTRY);
+                described.push("the non-filtering sampler at [`SAMPLER_BINDING`]".to_owned());
+                (
+                    "SAMPLER_BINDING".to_owned(),
+                    "wgpu::BindingResource::Sampler(sampler)".to_owned(),
+                    "    sampler: &wgpu::Sampler,\n".to_owned(),
+                )
+            }
+            ResourceKind::Texture { index, cube } => {
+                let name = &textures[usize::from(index)].name;
+                let upper = name.to_uppercase();
+                let dimension = if cube { "Cube" } else { "D2" };
+                entries.push_str(&render(
+                    TEXTURE_ENTRY,
+                    &[("upper", &upper), ("dimension", dimension)],
+                ));
+                described.push(format!("`{name}` at [`{upper}_BINDING`]"));
+                (
+                    format!("{upper}_BINDING"),
+                    format!("wgpu::BindingResource::TextureView({name})"),
+                    format!("    {name}: &wgpu::TextureView,\n"),
+                )
+            }
+        };
+        params.push_str(&param);
+        bind_entries.push_str(&render(
+            BIND_ENTRY,
+            &[("binding", &binding), ("resource", &resource_expr)],
+        ));
+    }
+    let group_label = string_literal(&format!("lightc group {group}"));
+    render(
+        BIND_GROUP,
+        &[
+            ("group", &group.to_string()),
+            ("what", &described.join(", ")),
+            ("role", role(&resources)),
+            ("count", &resources.len().to_string()),
+            ("entries", &entries),
+            ("label", &group_label),
+            ("params", &params),
+            ("bind_entries", &bind_entries),
+        ],
+    )
 }
 
 /// A vertex buffer's attributes as a `const` array called `name`.
@@ -74,55 +269,53 @@ fn vertex_buffer_layout(name: &str, stride: &str, attributes: &str) -> String {
     render(VERTEX_BUFFER_LAYOUT, &values)
 }
 
-/// The layouts of a textured scene's second vertex buffer and texture
-/// group, after a blank line; empty for an untextured scene.
+/// A textured scene's second vertex buffer (whole shaders that read the
+/// texture coordinate), texture format and sampler, after a blank line;
+/// empty for an untextured scene.
 fn texture_items(compiled: &Compiled) -> String {
-    let textures = &compiled.program().textures;
-    if textures.is_empty() {
+    if compiled.program().textures.is_empty() {
         return String::new();
     }
-    let tangent = uses_tangent(compiled);
-    let mut attributes = vec![("Float32x2", 0, "TEXCOORD_LOCATION")];
-    if tangent {
-        attributes.push(("Float32x4", 8, "TANGENT_LOCATION"));
-    }
-    let attributes_doc = doc(
-        0,
-        if tangent {
-            SURFACE_DOC_TANGENT
-        } else {
-            SURFACE_DOC
-        },
-    );
-    let entries: String = textures
-        .iter()
-        .map(|t| {
-            let upper = t.name.to_uppercase();
-            let dimension = if t.is_cube() { "Cube" } else { "D2" };
-            render(
-                TEXTURE_ENTRY,
-                &[("upper", &upper), ("dimension", dimension)],
-            )
-        })
-        .collect();
-    render(
-        WGPU_TEXTURES,
-        &[
-            ("surface_attributes_doc", &attributes_doc),
-            (
-                "surface_attributes",
-                &vertex_attributes("SURFACE_ATTRIBUTES", &attributes),
-            ),
-            (
-                "surface_buffer_layout",
-                &vertex_buffer_layout(
-                    "surface_buffer_layout",
-                    "SURFACE_STRIDE",
-                    "SURFACE_ATTRIBUTES",
+    let surface = if uses_texcoord(compiled) {
+        let abi = compiled.abi();
+        let (texcoord, tangent) = (abi.attributes.texcoord, abi.attributes.tangent);
+        let with_tangent = uses_tangent(compiled);
+        let mut attributes = vec![(texcoord.format.name(), 0, "TEXCOORD_LOCATION")];
+        if with_tangent {
+            attributes.push((
+                tangent.format.name(),
+                texcoord.format.size(),
+                "TANGENT_LOCATION",
+            ));
+        }
+        let attributes_doc = doc(
+            0,
+            if with_tangent {
+                SURFACE_DOC_TANGENT
+            } else {
+                SURFACE_DOC
+            },
+        );
+        render(
+            SURFACE_ITEMS,
+            &[
+                ("surface_attributes_doc", &attributes_doc),
+                (
+                    "surface_attributes",
+                    &vertex_attributes("SURFACE_ATTRIBUTES", &attributes),
                 ),
-            ),
-            ("count", &(textures.len() + 1).to_string()),
-            ("texture_entries", &entries),
-        ],
-    )
+                (
+                    "surface_buffer_layout",
+                    &vertex_buffer_layout(
+                        "surface_buffer_layout",
+                        "SURFACE_STRIDE",
+                        "SURFACE_ATTRIBUTES",
+                    ),
+                ),
+            ],
+        )
+    } else {
+        "\n".to_owned()
+    };
+    render(WGPU_TEXTURES, &[("surface_items", &surface)])
 }
