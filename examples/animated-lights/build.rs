@@ -7,6 +7,8 @@
 use lightc::build::{Builder, Target};
 
 fn main() -> Result<(), lightc::build::BuildError> {
+    // WGSL is the default; the SPIR-V and GLSL are here for the tests,
+    // which hold every embedded shader to what lightc compiles.
     Builder::new()
         .spec("animated_lights.ron")
         .targets(&[

@@ -11,9 +11,11 @@
 //!                                 Image ─▶ frame_N.png, highlight centroid
 //! ```
 //!
-//! Everything the pipeline binds comes from the generated module: the WGSL,
-//! the entry point names, the vertex buffer layout, the bind group layout
-//! entries, and the uniform block's bytes.
+//! Everything the pipeline binds comes from the generated module: the
+//! shader module, the vertex and fragment states, the pipeline layout, the
+//! uniform buffer and its bind group, and the uniform block's bytes; what
+//! is left is what any headless wgpu program writes (the device, the
+//! target, the pass, the readback).
 
 use glam::{Mat4, Vec3, Vec4};
 
@@ -203,13 +205,15 @@ pub struct Renderer {
     indices: wgpu::Buffer,
     index_count: u32,
     target: wgpu::Texture,
-    readback: wgpu::Buffer,
-    row_bytes: u32,
 }
+
+/// The target's format. Not an sRGB format: GL's lighting colours go to
+/// the framebuffer as they are, and the PNG stores them so.
+const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 impl Renderer {
     /// Opens an adapter (any backend; `WGPU_BACKEND` picks one) and builds
-    /// the pipeline from the generated WGSL and layouts.
+    /// the pipeline with the generated module's helpers.
     pub fn new(mesh: &Mesh) -> Result<Renderer, Error> {
         pollster::block_on(Renderer::new_async(mesh))
     }
@@ -224,81 +228,42 @@ impl Renderer {
             .map_err(|_| Error::NoAdapter)?;
         let info = adapter.get_info();
         let (device, queue) = adapter
-            .request_device(&wgpu::DeviceDescriptor {
-                label: Some("animated-lights"),
-                ..Default::default()
-            })
+            .request_device(&wgpu::DeviceDescriptor::default())
             .await
             .map_err(|e| Error::Device(e.to_string()))?;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
 
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("animated_lights.ron"),
-            source: wgpu::ShaderSource::Wgsl(scene::WGSL.into()),
-        });
-        let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("Transforms"),
-            entries: &scene::bind_group_layout_entries(),
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("animated-lights"),
-            bind_group_layouts: &[Some(&bind_group_layout)],
-            immediate_size: 0,
-        });
+        // Everything the shaders bind comes from the generated module.
+        let module = scene::create_shader_module(&device);
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("animated-lights"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some(scene::VERTEX_ENTRY),
-                compilation_options: Default::default(),
-                buffers: &[Some(scene::vertex_buffer_layout())],
-            },
+            layout: Some(&scene::create_pipeline_layout(&device)),
+            vertex: scene::vertex_state(&module),
             primitive: wgpu::PrimitiveState {
-                front_face: wgpu::FrontFace::Ccw,
                 cull_mode: Some(wgpu::Face::Back),
                 ..Default::default()
             },
             depth_stencil: None,
             multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some(scene::FRAGMENT_ENTRY),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: wgpu::TextureFormat::Rgba8Unorm,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
+            fragment: Some(scene::fragment_state(&module, &[Some(FORMAT.into())])),
             multiview_mask: None,
             cache: None,
         });
+        let uniforms = scene::create_uniform_buffer(&device);
+        let bind_group = scene::create_bind_group(&device, &uniforms);
 
-        let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("Transforms"),
-            size: scene::UNIFORMS_SIZE,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("Transforms"),
-            layout: &bind_group_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: scene::UNIFORMS_BINDING,
-                resource: uniforms.as_entire_binding(),
-            }],
-        });
-        let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("sphere vertices"),
-            contents: bytemuck::cast_slice(&mesh.vertices),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("sphere indices"),
-            contents: bytemuck::cast_slice(&mesh.indices),
-            usage: wgpu::BufferUsages::INDEX,
-        });
+        let buffer = |contents: &[u8], usage| {
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: None,
+                contents,
+                usage,
+            })
+        };
+        let vertices = buffer(
+            bytemuck::cast_slice(&mesh.vertices),
+            wgpu::BufferUsages::VERTEX,
+        );
+        let indices = buffer(bytemuck::cast_slice(&mesh.indices), wgpu::BufferUsages::INDEX);
         let target = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("frame"),
             size: wgpu::Extent3d {
@@ -309,18 +274,9 @@ impl Renderer {
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
-            // Not an sRGB format: GL's lighting colours go to the
-            // framebuffer as they are, and the PNG stores them so.
-            format: wgpu::TextureFormat::Rgba8Unorm,
+            format: FORMAT,
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
             view_formats: &[],
-        });
-        let row_bytes = wgpu::util::align_to(SIZE * 4, wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
-        let readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: u64::from(row_bytes) * u64::from(SIZE),
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
         });
         if let Some(e) = scope.pop().await {
             return Err(Error::Wgpu(e.to_string()));
@@ -336,8 +292,6 @@ impl Renderer {
             indices,
             index_count: mesh.indices.len() as u32,
             target,
-            readback,
-            row_bytes,
         })
     }
 
@@ -351,14 +305,8 @@ impl Renderer {
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         self.queue
             .write_buffer(&self.uniforms, 0, uniforms.as_bytes());
-        let view = self
-            .target
-            .create_view(&wgpu::TextureViewDescriptor::default());
-        let mut encoder = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("frame"),
-            });
+        let view = self.target.create_view(&Default::default());
+        let mut encoder = self.device.create_command_encoder(&Default::default());
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("frame"),
@@ -371,10 +319,7 @@ impl Renderer {
                         store: wgpu::StoreOp::Store,
                     },
                 })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
+                ..Default::default()
             });
             pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(scene::UNIFORMS_GROUP, &self.bind_group, &[]);
@@ -382,59 +327,61 @@ impl Renderer {
             pass.set_index_buffer(self.indices.slice(..), wgpu::IndexFormat::Uint32);
             pass.draw_indexed(0..self.index_count, 0, 0..1);
         }
-        encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture: &self.target,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &self.readback,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(self.row_bytes),
-                    rows_per_image: Some(SIZE),
-                },
-            },
-            wgpu::Extent3d {
-                width: SIZE,
-                height: SIZE,
-                depth_or_array_layers: 1,
-            },
-        );
         self.queue.submit([encoder.finish()]);
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(Error::Wgpu(e.to_string()));
         }
-        let slice = self.readback.slice(..);
-        let (sender, receiver) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |result| {
-            let _ = sender.send(result);
-        });
-        self.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| Error::Readback(e.to_string()))?;
-        receiver
-            .recv()
-            .map_err(|e| Error::Readback(e.to_string()))?
-            .map_err(|e| Error::Readback(e.to_string()))?;
-        let mut rgba = Vec::with_capacity((SIZE * SIZE * 4) as usize);
-        {
-            let data = slice
-                .get_mapped_range()
-                .map_err(|e| Error::Readback(format!("{e:?}")))?;
-            for row in data.chunks_exact(self.row_bytes as usize) {
-                rgba.extend_from_slice(&row[..(SIZE * 4) as usize]);
-            }
-        }
-        self.readback.unmap();
+        let rgba = read_back(&self.device, &self.queue, &self.target)?;
         Ok(Image {
             width: SIZE,
             height: SIZE,
             rgba,
         })
     }
+}
+
+/// Copies an `Rgba8Unorm` texture into a mapped buffer and returns its
+/// rows from the top, 4 bytes a pixel, without wgpu's row padding.
+fn read_back(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+) -> Result<Vec<u8>, Error> {
+    let (width, height) = (texture.width(), texture.height());
+    let row_bytes = wgpu::util::align_to(width * 4, wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("readback"),
+        size: u64::from(row_bytes) * u64::from(height),
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    encoder.copy_texture_to_buffer(
+        texture.as_image_copy(),
+        wgpu::TexelCopyBufferInfo {
+            buffer: &buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(row_bytes),
+                rows_per_image: None,
+            },
+        },
+        texture.size(),
+    );
+    queue.submit([encoder.finish()]);
+    let slice = buffer.slice(..);
+    slice.map_async(wgpu::MapMode::Read, |_| {});
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| Error::Readback(e.to_string()))?;
+    let data = slice
+        .get_mapped_range()
+        .map_err(|e| Error::Readback(format!("{e:?}")))?;
+    Ok(data
+        .chunks_exact(row_bytes as usize)
+        .flat_map(|row| &row[..(width * 4) as usize])
+        .copied()
+        .collect())
 }
 
 /// One rendered frame and where its highlight is.
