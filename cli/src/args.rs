@@ -254,6 +254,10 @@ pub struct ValidateArgs {
     /// Validate the general, everything-on shader instead.
     #[arg(long)]
     pub everything_on: bool,
+    /// Whole shaders, or the module form drawn through a generated shader
+    /// of an application's kind (WGSL on Vulkan and on GL).
+    #[arg(short = 'F', long, value_enum, default_value = "whole")]
+    pub form: FormArg,
 }
 
 /// `lightc preview`.

@@ -199,6 +199,9 @@ pub fn variant(scene: &Scene, tier: Accuracy, shading: Shading) -> Scene {
     Scene {
         accuracy: tier,
         shading,
+        // The trade measures the lighting, which the ABI does not change;
+        // its renders bind lightc's own.
+        abi: lightc::abi::Abi::default(),
         ..scene.clone()
     }
 }

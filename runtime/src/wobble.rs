@@ -172,6 +172,8 @@ pub fn highlight_scene(scene: &Scene, shading: Shading) -> Scene {
         back: scene.back.as_ref().map(material),
         lights: vec![light],
         dynamic: vec![Param::Light(0, LightField::Position)],
+        // The ABI does not change the lighting; the wobble binds lightc's own.
+        abi: lightc::abi::Abi::default(),
         ..scene.clone()
     }
 }

@@ -4,7 +4,7 @@
 use lightc::Options;
 use lightc_runtime::{Devices, Target, ValidateOptions};
 
-use crate::args::{ValidateArgs, ValidateTarget, specialize};
+use crate::args::{FormArg, ValidateArgs, ValidateTarget, specialize};
 use crate::error::{input, usage};
 use crate::io;
 
@@ -38,7 +38,49 @@ pub fn run(args: ValidateArgs) -> anyhow::Result<()> {
     let mut adapters: Vec<String> = Vec::new();
     let mut failed = false;
     let mut out = String::new();
-    for &t in &targets {
+    if args.form == FormArg::Module {
+        if args.target != ValidateTarget::All && args.target != ValidateTarget::Wgsl {
+            return Err(usage(
+                "the module form is WGSL only: give --target wgsl or all with --form module",
+            ));
+        }
+        let mut backends = vec![lightc_runtime::Backend::Vulkan];
+        if lightc_runtime::Target::Glsl.accepts(scene.accuracy) {
+            backends.push(lightc_runtime::Backend::Gl);
+        }
+        let reports = lightc_runtime::validate_module_scene(
+            &scene,
+            &compile_options,
+            &options,
+            &devices,
+            &backends,
+        )
+        .map_err(|e| input(format!("error: module: {e}")))?;
+        for report in reports {
+            failed |= !report.passed();
+            out.push_str(&format!("adapter {}\n", report.adapter));
+            out.push_str(&report.details());
+        }
+    }
+    let whole_targets = if args.form == FormArg::Module {
+        Vec::new()
+    } else {
+        targets
+    };
+    let dense = lightc::compile(&scene, &compile_options)?
+        .interface()
+        .is_dense();
+    for &t in &whole_targets {
+        if t == Target::SpirV && !dense {
+            // Said in the table, not skipped silently.
+            out.push_str(
+                "spirv: skipped: the ABI's bindings are not dense from 0 in every group, and \
+                 wgpu's Vulkan backend, which renumbers a layout's entries densely, cannot run \
+                 such SPIR-V through passthrough (a Vulkan application binding these numbers \
+                 can; spirv-val checks the module)\n",
+            );
+            continue;
+        }
         if !t.accepts(scene.accuracy) {
             // Said in the table, not skipped silently: GLSL has no f16 here.
             out.push_str(

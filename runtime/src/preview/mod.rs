@@ -255,25 +255,40 @@ pub fn render(
     }
     let shaders = options.target.shaders(compiled)?;
     let mesh = sphere(options.stacks, options.slices);
-    let uniforms = compiled.uniform_bytes(&uniforms(compiled, options.view));
     let size = Size {
         width: options.size,
         height: options.size,
     };
+    // The scene's own ABI: its locations, formats, bindings and names.
+    let layout = crate::Layout::of(compiled.interface())?;
     let textures = super::runtime_textures(compiled.program());
-    let pixels = if textures.is_empty() {
-        gpu.render_triangles(&shaders, &mesh.vertices, &mesh.indices, &uniforms, size)?
+    let pipeline = gpu.pipeline_for(
+        &shaders,
+        &layout,
+        crate::Topology::Triangles,
+        crate::Depth::Test,
+        &textures,
+    )?;
+    let surfaces = if layout.buffers.iter().any(|b| b.reads_surfaces()) {
+        &mesh.surfaces[..]
     } else {
-        gpu.render_textured_triangles(
-            &shaders,
-            &mesh.vertices,
-            &mesh.surfaces,
-            &mesh.indices,
-            &uniforms,
-            &textures,
-            size,
-        )?
+        &[]
     };
+    let draw = crate::Draw {
+        uniforms: compiled.draw_bytes(&uniforms(compiled, options.view)),
+        range: 0..mesh.indices.len() as u32,
+    };
+    let frame = gpu.textured_frame(
+        &pipeline,
+        size,
+        &mesh.vertices,
+        surfaces,
+        Some(&mesh.indices),
+        &[draw],
+        &textures,
+    )?;
+    gpu.draw(&frame, 1)?;
+    let pixels = gpu.read(&frame)?;
     let mut image = Image::new(size.width, size.height, BACKGROUND);
     for (i, rgba) in pixels.iter().enumerate() {
         if *rgba != crate::CLEAR {

@@ -242,17 +242,14 @@ impl Default for ValidateOptions {
     }
 }
 
-/// Validates a scene on each target: compiles it (in both shading
-/// frequencies, when asked), plans the samples and model-views once per
-/// frequency, and runs the plan on every target. One report per target
-/// and frequency, in that order.
-pub fn validate_scene(
+/// The scenes and plans `validate_scene` and `validate_module_scene` run:
+/// the scene in its own shading frequency (and the other, when asked and
+/// it has no maps), each compiled with `compile_options` and planned.
+fn planned(
     scene: &lightc::Scene,
     compile_options: &lightc::Options,
     options: &ValidateOptions,
-    devices: &Devices,
-    targets: &[Target],
-) -> Result<Vec<Report>, ValidateError> {
+) -> Result<Vec<(Compiled, Plan)>, ValidateError> {
     let mut shadings = vec![scene.shading];
     // Texture maps need per-fragment shading: a textured scene has one.
     if options.both_shadings && !scene.textures.any() {
@@ -262,7 +259,7 @@ pub fn validate_scene(
         });
     }
     let samples = samples(scene, options.samples);
-    let mut reports = Vec::new();
+    let mut out = Vec::new();
     for shading in shadings {
         let scene = lightc::Scene {
             shading,
@@ -288,6 +285,50 @@ pub fn validate_scene(
                 triangles: options.triangles,
             },
         );
+        out.push((compiled, plan));
+    }
+    Ok(out)
+}
+
+/// Validates a scene's module form on each backend (WGSL on Vulkan, and
+/// through wgpu's GL backend): compiles it as a module (in both shading
+/// frequencies, when asked), and draws the plan through a generated user
+/// shader ([`UserShader::generate`] around the module's groups). One
+/// report per backend and frequency, in that order.
+pub fn validate_module_scene(
+    scene: &lightc::Scene,
+    compile_options: &lightc::Options,
+    options: &ValidateOptions,
+    devices: &Devices,
+    backends: &[Backend],
+) -> Result<Vec<Report>, ValidateError> {
+    let compile_options = lightc::Options {
+        form: lightc::abi::Form::Module,
+        ..*compile_options
+    };
+    let mut reports = Vec::new();
+    for (compiled, plan) in planned(scene, &compile_options, options)? {
+        let user = UserShader::generate(&compiled, &UserChoice::around(&compiled))?;
+        for &backend in backends {
+            reports.push(validate_module(&compiled, &plan, devices, backend, &user)?);
+        }
+    }
+    Ok(reports)
+}
+
+/// Validates a scene on each target: compiles it (in both shading
+/// frequencies, when asked), plans the samples and model-views once per
+/// frequency, and runs the plan on every target. One report per target
+/// and frequency, in that order.
+pub fn validate_scene(
+    scene: &lightc::Scene,
+    compile_options: &lightc::Options,
+    options: &ValidateOptions,
+    devices: &Devices,
+    targets: &[Target],
+) -> Result<Vec<Report>, ValidateError> {
+    let mut reports = Vec::new();
+    for (compiled, plan) in planned(scene, compile_options, options)? {
         for &target in targets {
             reports.push(validate(&compiled, &plan, devices, target)?);
         }

@@ -347,9 +347,18 @@ pub fn user_layout(
 /// The module's text, then the user shader's: what a wgpu application
 /// compiles. The module goes first because it may open with a directive
 /// (`enable f16;` in the `Half` tier), which WGSL allows only before every
-/// declaration.
+/// declaration. A `#define_import_path` line, which is naga_oil's and not
+/// WGSL, is left out.
 pub fn composed(compiled: &Compiled, user: &UserShader) -> Result<String, ValidateError> {
-    Ok(format!("{}\n{}", compiled.wgsl()?, user.wgsl))
+    let module = compiled.wgsl()?;
+    let module = match module.strip_prefix("#define_import_path ") {
+        Some(rest) => rest
+            .split_once('\n')
+            .map_or("", |(_, text)| text)
+            .to_owned(),
+        None => module,
+    };
+    Ok(format!("{module}\n{}", user.wgsl))
 }
 
 /// Validates a module-form scene on `backend` (WGSL on Vulkan, or WGSL
