@@ -13,6 +13,7 @@ pub const AFTER_HELP: &str = "\
 Examples:
   lightc compile specs/gl_defaults.ron -o shader.wgsl      # target from the extension
   lightc compile specs/brass.ron -t glsl -G 300es -o brass  # brass.vert, brass.frag
+  lightc compile specs/brass.ron -t wgsl --form module     # the lighting as WGSL functions
   lightc check - < scene.ron                               # a spec from standard input
   lightc validate specs/brass.ron                          # run it on the driver
 

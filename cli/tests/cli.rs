@@ -207,8 +207,9 @@ fn half_tier_has_no_glsl() {
 
 #[test]
 fn half_tier_bindings_leave_out_glsl_unless_asked() {
-    // With no --target, the bindings embed what the tier compiles to.
-    let out = lightc(&["bindings", "specs/half.ron"]);
+    // With no --target and no wgpu items, the bindings embed what the
+    // tier compiles to.
+    let out = lightc(&["bindings", "specs/half.ron", "--no-wgpu"]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let text = stdout(&out);
     assert!(text.contains("pub const WGSL: &str") && text.contains("pub const SPIRV: &[u32]"));
@@ -222,7 +223,7 @@ fn half_tier_bindings_leave_out_glsl_unless_asked() {
         stderr(&out)
     );
     // Other tiers keep all three.
-    let out = lightc(&["bindings", "specs/brass.ron"]);
+    let out = lightc(&["bindings", "specs/brass.ron", "--no-wgpu"]);
     assert!(stdout(&out).contains("GLSL_330_VERTEX"));
 }
 
@@ -411,12 +412,16 @@ fn bindings_to_stdout_and_to_a_file() {
         "pub struct Uniforms",
         "pub fn set_lights_0_position(&mut self, value: glam::Vec4)",
         "pub const WGSL: &str",
-        "pub const SPIRV: &[u32]",
-        "pub const GLSL_330_FRAGMENT: &str",
         "pub const fn bind_group_layout_entries()",
+        "pub fn create_bind_group(",
     ] {
         assert!(text.contains(item), "no {item}");
     }
+    // A wgpu user gets WGSL alone unless they ask.
+    assert!(
+        !text.contains("pub const SPIRV") && !text.contains("GLSL_330"),
+        "{text}"
+    );
 
     let path = scratch("bindings.rs");
     let out = lightc(&[
@@ -722,4 +727,48 @@ fn the_readme_lists_every_subcommand_and_flag() {
             );
         }
     }
+}
+
+#[test]
+fn the_module_form_is_wgsl_functions() {
+    let out = lightc(&[
+        "compile",
+        "specs/per_fragment.ron",
+        "-t",
+        "wgsl",
+        "--form",
+        "module",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.contains("fn lightc_shade(position_eye: vec3<f32>, normal_eye: vec3<f32>, front_facing: bool) -> vec4<f32>"),
+        "{text}"
+    );
+    assert!(
+        !text.contains("@vertex") && !text.contains("@fragment"),
+        "{text}"
+    );
+    // GLSL and SPIR-V have whole shaders only: bad usage, saying so.
+    for target in ["glsl", "spirv-asm"] {
+        let out = lightc(&[
+            "compile",
+            "specs/per_fragment.ron",
+            "-t",
+            target,
+            "-F",
+            "module",
+        ]);
+        assert_eq!(out.status.code(), Some(2), "{target}");
+        assert!(stderr(&out).contains("WGSL only"), "{}", stderr(&out));
+    }
+    // The bindings of the module form name its functions.
+    let out = lightc(&["bindings", "specs/two_sided.ron", "--form", "module"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.contains("pub const VERTEX_FUNCTION: &str = \"lightc_vertex\";"),
+        "{text}"
+    );
+    assert!(!text.contains("pub struct Vertex"), "{text}");
 }
