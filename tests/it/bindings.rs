@@ -34,6 +34,9 @@ pub struct Module {
     pub new: fn() -> Vec<u8>,
 }
 
+/// `VERTEX_STRIDE`, and each of `VERTEX_ATTRIBUTES`' location and offset.
+pub type VertexItems = (u64, Vec<(u32, u64)>);
+
 /// One module generated under a random ABI with its wgpu items, as
 /// `tests/build.rs` lists it: what its items say, and what lightc's
 /// interface says they should.
@@ -53,7 +56,7 @@ pub struct AbiModule {
     /// Each group's resources' bindings, as the interface says.
     pub expected_groups: &'static [(u32, &'static [u32])],
     /// `VERTEX_STRIDE` and each of `VERTEX_ATTRIBUTES`' location and offset.
-    pub vertex: fn() -> Option<(u64, Vec<(u32, u64)>)>,
+    pub vertex: fn() -> Option<VertexItems>,
     /// The position's and normal's locations and offsets, as the interface says.
     pub expected_vertex: &'static [(u32, u64)],
 }
