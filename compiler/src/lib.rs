@@ -50,6 +50,11 @@
 //!               reference (f64)                        interp (f64, f32)
 //! ```
 //!
+//! A spec's `abi: (...)` chooses how the shaders meet the application
+//! ([`abi::Abi`]; [`Compiled::interface`] is what they then bind), and
+//! [`Options::form`] = [`abi::Form::Module`] writes the lighting as WGSL
+//! functions for a renderer's own shaders (`docs/abi.md`).
+//!
 //! The public modules are the interface: [`spec`] (the format and its
 //! errors), [`abi`] (what an application binds), [`emit`]'s options,
 //! [`interp`] and [`reference`](mod@reference) (the two evaluators), [`bindings`] and

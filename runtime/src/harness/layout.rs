@@ -269,13 +269,11 @@ impl Layout {
         })
     }
 
-    /// The bind groups the layout uses, in increasing order.
+    /// The bind groups the layout uses with these textures, in increasing order.
     pub fn groups(&self, textures: &[super::Texture]) -> Vec<u32> {
         let mut groups: Vec<u32> = self.blocks.iter().map(|b| b.slot.group).collect();
-        if let Some(slot) = self.textures {
-            if !textures.is_empty() || self.blocks.is_empty() {
-                groups.push(slot.group);
-            }
+        if let Some(slot) = self.textures.filter(|_| !textures.is_empty()) {
+            groups.push(slot.group);
         }
         groups.sort_unstable();
         groups.dedup();

@@ -136,7 +136,7 @@ impl Gpu {
                 "textures need a layout with a textures' group".into(),
             ));
         }
-        let mut bindings: Vec<u32> = textures.iter().map(|t| t.binding).collect();
+        let bindings: Vec<u32> = textures.iter().map(|t| t.binding).collect();
         if let Some(sampler) = layout.textures {
             check_bindings(&bindings, sampler.binding)?;
         }
@@ -236,7 +236,6 @@ impl Gpu {
                 cache: None,
             });
         self.check("creating the pipeline", pollster::block_on(scope.pop()))?;
-        bindings.sort_unstable();
         Ok(Pipeline {
             pipeline,
             topology,
