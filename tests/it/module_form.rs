@@ -9,6 +9,8 @@
 //! same plan, and the module's pixels agree with the whole shaders'
 //! within one alternative of each pixel's bound.
 
+use std::collections::BTreeMap;
+
 use lightc::abi::{Form, Slot};
 use lightc::interp::Uniforms;
 use lightc::{Options, Scene, Shading};
@@ -30,6 +32,9 @@ struct Tally {
     compared: usize,
     max_difference: f64,
     skipped_spirv: usize,
+    /// Per target (the report's label: `wgsl`, `spirv`, `glsl`, `wgsl
+    /// module (vulkan)`, `wgsl module (gl)`): runs, samples, fragments.
+    by_target: BTreeMap<String, [usize; 3]>,
     failures: Vec<String>,
 }
 
@@ -41,6 +46,10 @@ impl Tally {
         if report.label.contains("module") {
             self.module_samples += report.samples;
         }
+        let counts = self.by_target.entry(report.label.clone()).or_default();
+        counts[0] += 1;
+        counts[1] += report.samples;
+        counts[2] += report.samples - report.points;
         if !report.passed() {
             self.failures.push(format!("{name}: {}", report.details()));
         }
@@ -59,6 +68,11 @@ impl Tally {
             self.max_difference,
             self.skipped_spirv
         );
+        for (target, [runs, samples, fragments]) in &self.by_target {
+            eprintln!(
+                "  {target}: {runs} runs, {samples} samples ({fragments} triangle fragments)"
+            );
+        }
         assert!(
             self.failures.is_empty(),
             "{} of {} runs failed:\n{}",
