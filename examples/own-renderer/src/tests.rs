@@ -17,15 +17,40 @@ fn module() -> lightc::Compiled {
     lightc::compile_file(SPEC, &options).unwrap()
 }
 
-/// The render, or `None` (said) when there is no adapter and
+/// The render as the PNG file `main` writes holds it (written, then read
+/// back), or `None` (said) when there is no adapter and
 /// `LIGHTC_SKIP_GPU=1` asks to skip.
 fn rendered(mesh: &Mesh) -> Option<Image> {
-    match render(mesh, &uniforms()) {
+    let image = match render(mesh, &uniforms()) {
         Err(Error::NoAdapter) if std::env::var("LIGHTC_SKIP_GPU").as_deref() == Ok("1") => {
             eprintln!("skipped: no adapter, and LIGHTC_SKIP_GPU=1");
-            None
+            return None;
         }
-        other => Some(other.unwrap().0),
+        other => other.unwrap().0,
+    };
+    let path = std::env::temp_dir().join(format!("own-renderer-{}.png", std::process::id()));
+    image.write_png(&path).unwrap();
+    let decoded = read_png(&path);
+    std::fs::remove_file(&path).unwrap();
+    assert_eq!(decoded.rgba, image.rgba, "the PNG holds the rendered pixels");
+    Some(decoded)
+}
+
+/// An 8-bit RGBA PNG's pixels.
+fn read_png(path: &std::path::Path) -> Image {
+    let file = std::io::BufReader::new(std::fs::File::open(path).unwrap());
+    let mut reader = png::Decoder::new(file).read_info().unwrap();
+    let mut rgba = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut rgba).unwrap();
+    assert_eq!(
+        (info.color_type, info.bit_depth),
+        (png::ColorType::Rgba, png::BitDepth::Eight)
+    );
+    rgba.truncate(info.buffer_size());
+    Image {
+        width: info.width,
+        height: info.height,
+        rgba,
     }
 }
 
