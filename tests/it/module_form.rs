@@ -29,8 +29,10 @@ struct Tally {
     samples: usize,
     fragments: usize,
     module_samples: usize,
-    compared: usize,
-    max_difference: f64,
+    /// Per backend: the module's pixels compared with the whole shaders'
+    /// on that backend (WGSL on Vulkan, GLSL on GL), and the largest
+    /// difference.
+    compared: BTreeMap<&'static str, (usize, f64)>,
     skipped_spirv: usize,
     /// Per target (the report's label: `wgsl`, `spirv`, `glsl`, `wgsl
     /// module (vulkan)`, `wgsl module (gl)`): runs, samples, fragments.
@@ -58,16 +60,15 @@ impl Tally {
     fn finish(&self, what: &str) {
         eprintln!(
             "{what}: {} runs, {} samples checked ({} triangle fragments; {} through the module \
-             form), {} module pixels compared with the whole shaders' (max difference {:.2e}), \
-             {} SPIR-V runs left out for sparse bindings",
-            self.runs,
-            self.samples,
-            self.fragments,
-            self.module_samples,
-            self.compared,
-            self.max_difference,
-            self.skipped_spirv
+             form), {} SPIR-V runs left out for sparse bindings",
+            self.runs, self.samples, self.fragments, self.module_samples, self.skipped_spirv
         );
+        for (pair, (compared, max_difference)) in &self.compared {
+            eprintln!(
+                "  {pair}: {compared} pixels agree within the bound (max difference \
+                 {max_difference:.2e})"
+            );
+        }
         for (target, [runs, samples, fragments]) in &self.by_target {
             eprintln!(
                 "  {target}: {runs} runs, {samples} samples ({fragments} triangle fragments)"
@@ -157,7 +158,9 @@ fn check_scene(devices: &Devices, rng: &mut Rng, name: &str, scene: &Scene, tall
             triangles: 8,
         },
     );
+    // The whole shaders' reports on each backend, for the agreement.
     let mut wgsl = None;
+    let mut glsl = None;
     for target in Target::accepting(scene.accuracy) {
         if target == Target::SpirV && !whole.interface().is_dense() {
             tally.skipped_spirv += 1;
@@ -166,8 +169,10 @@ fn check_scene(devices: &Devices, rng: &mut Rng, name: &str, scene: &Scene, tall
         let report = gpu::validate(&whole, &plan, devices, target)
             .unwrap_or_else(|e| panic!("{name}, {}: {e}", target.name()));
         tally.add(&format!("{name} whole"), &report);
-        if target == Target::Wgsl {
-            wgsl = Some(report);
+        match target {
+            Target::Wgsl => wgsl = Some(report),
+            Target::Glsl => glsl = Some(report),
+            Target::SpirV => {}
         }
     }
     let choice = user_choice(rng, &module);
@@ -179,13 +184,18 @@ fn check_scene(devices: &Devices, rng: &mut Rng, name: &str, scene: &Scene, tall
         let report = gpu::validate_module(&module, &plan, devices, backend, &user)
             .unwrap_or_else(|e| panic!("{name}, module on {backend:?}: {e}\n{}", user.wgsl));
         tally.add(&format!("{name} module"), &report);
-        if let (Backend::Vulkan, Some(whole)) = (backend, &wgsl) {
+        let (pair, whole) = match backend {
+            Backend::Vulkan => ("module on Vulkan vs whole WGSL", &wgsl),
+            Backend::Gl => ("module on GL vs whole GLSL", &glsl),
+        };
+        if let Some(whole) = whole {
             let agreement = plan.agreement(whole, &report);
-            tally.compared += agreement.compared;
-            tally.max_difference = tally.max_difference.max(agreement.max_difference);
+            let (compared, max_difference) = tally.compared.entry(pair).or_default();
+            *compared += agreement.compared;
+            *max_difference = max_difference.max(agreement.max_difference);
             if !agreement.all() {
                 tally.failures.push(format!(
-                    "{name}: the module and the whole shaders disagree: {agreement:?}"
+                    "{name}: {pair}: the module and the whole shaders disagree: {agreement:?}"
                 ));
             }
         }
