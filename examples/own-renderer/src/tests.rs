@@ -32,7 +32,10 @@ fn rendered(mesh: &Mesh) -> Option<Image> {
     image.write_png(&path).unwrap();
     let decoded = read_png(&path);
     std::fs::remove_file(&path).unwrap();
-    assert_eq!(decoded.rgba, image.rgba, "the PNG holds the rendered pixels");
+    assert_eq!(
+        decoded.rgba, image.rgba,
+        "the PNG holds the rendered pixels"
+    );
     Some(decoded)
 }
 
