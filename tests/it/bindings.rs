@@ -70,6 +70,28 @@ mod generated {
     include!(concat!(env!("OUT_DIR"), "/bindings_index.rs"));
 }
 
+/// Modules included as `docs/bindings.md` shows (`mod scene {
+/// include!(...) }`), with no `#[allow]` of the includer's, whole and as a
+/// module, with the wgpu items: the generated `#[allow(dead_code)]` and
+/// `#[allow(unused_imports)]` must hold, or this binary does not build
+/// (the `deny`s), as an application that uses a few items must get no
+/// warnings.
+#[deny(dead_code, unused_imports)]
+mod as_documented {
+    pub mod whole {
+        include!(concat!(env!("OUT_DIR"), "/gl_defaults_whole_abi.rs"));
+    }
+    pub mod module {
+        include!(concat!(env!("OUT_DIR"), "/textured_module_abi.rs"));
+    }
+}
+
+#[test]
+fn modules_included_as_documented_need_no_allow() {
+    assert!(as_documented::whole::WGSL.contains("fn "));
+    assert!(as_documented::module::WGSL.contains("fn "));
+}
+
 /// The wgpu items of every module generated under a random ABI compile
 /// (this binary holds them) and say what lightc's interface says: each
 /// group's entries at the chosen bindings, the attributes at the chosen
