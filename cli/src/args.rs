@@ -54,8 +54,9 @@ pub enum Command {
         #[arg(required = true)]
         specs: Vec<Input>,
     },
-    /// Run the spec's shaders on a real driver (lavapipe / llvmpipe) and
-    /// hold every sample to the interpreter within the specs' precision.
+    /// Run the spec's shaders on a real driver (lavapipe / llvmpipe through
+    /// wgpu, plain GL, GLES and WebGL2) and hold every sample to the
+    /// interpreter within the specs' precision.
     #[command(after_long_help = VALIDATE_HELP)]
     Validate(ValidateArgs),
     /// Render a lit sphere with the spec's shaders on a real driver and
@@ -95,7 +96,8 @@ Examples:
   lightc compile specs/gl_defaults.ron -t wgsl
   lightc compile specs/brass.ron -o brass.spv
   lightc compile specs/brass.ron -G 300es -o brass.frag
-  cat scene.ron | lightc compile - -t spirv-asm";
+  cat scene.ron | lightc compile - -t spirv-asm
+  lightc compile specs/*.ron -t spirv --out-dir out -j 2   # many specs, 2 threads";
 
 const VALIDATE_HELP: &str = "\
 Each line is one target and shading frequency:
@@ -110,6 +112,10 @@ Each line is one target and shading frequency:
   loose       pixels with no ambiguous comparison whose bound is still wider
               than 1e-3 (a vector that may round to zero); checked, not pinned
   (max abs)   the largest error over the ambiguous and loose pixels
+  culled      gl330, gles300 and webgl2 only: back-face pixels that a second
+              pass, with back-face culling on, left undrawn, as it must
+gl330 and gles300 run the GLSL users get in EGL contexts with no wgpu in
+front (llvmpipe); webgl2 in headless Chromium (chromium-headless-shell).
 On failure the worst samples follow, with their inputs and bounds.
 docs/tolerances.md derives every bound.";
 
@@ -166,8 +172,17 @@ impl Input {
 /// `lightc compile`.
 #[derive(Args, Debug)]
 pub struct CompileArgs {
-    /// The spec file (RON), or `-` for standard input.
-    pub spec: Input,
+    /// The spec files (RON), or `-` for standard input. More than one
+    /// needs --out-dir and --target.
+    #[arg(required = true, num_args = 1..)]
+    pub specs: Vec<Input>,
+    /// Write each spec's output into DIR as STEM.EXT (.wgsl, .spv, .spvasm,
+    /// or STEM.vert and STEM.frag), compiling on --jobs threads.
+    #[arg(long, value_name = "DIR")]
+    pub out_dir: Option<PathBuf>,
+    /// Threads for --out-dir (default: one per core).
+    #[arg(short, long, value_name = "N")]
+    pub jobs: Option<usize>,
     /// The output language (default: from -o's extension).
     #[arg(short, long, value_enum)]
     pub target: Option<Target>,
@@ -183,6 +198,14 @@ pub struct CompileArgs {
     /// Negate clip-space y in SPIR-V, for Vulkan with a positive viewport height.
     #[arg(long)]
     pub spirv_flip_y: bool,
+    /// Negate clip-space y in GLSL, for wgpu's GL backend (the default
+    /// GLSL is for a plain GL or WebGL2 context: y up).
+    #[arg(long)]
+    pub glsl_flip_y: bool,
+    /// Write a point size of 1 in the SPIR-V and GLSL vertex stages, for
+    /// drawing point lists (SPIRV-Cross cannot translate it to HLSL).
+    #[arg(long)]
+    pub point_size: bool,
     /// Build the general shader: every term of every light, nothing
     /// folded (the baseline that specialisation is measured against).
     #[arg(long)]
@@ -240,7 +263,8 @@ pub struct BindingsArgs {
 pub struct ValidateArgs {
     /// The spec file (RON), or `-` for standard input.
     pub spec: Input,
-    /// Which shaders to run: WGSL and SPIR-V on Vulkan, GLSL on GL.
+    /// Which shaders to run: WGSL and SPIR-V on Vulkan, GLSL on wgpu's GL
+    /// backend, and the GLSL users get on GL 3.3, GLES 3.0 and WebGL2.
     #[arg(short, long, value_enum, default_value = "all")]
     pub target: ValidateTarget,
     /// Samples per model-view.
@@ -352,7 +376,8 @@ pub struct EvalArgs {
     /// The spec file (RON), or `-` for standard input.
     pub spec: Input,
     /// The samples: one `px,py,pz,nx,ny,nz` line each (then `u,v` for a
-    /// textured scene), object space; `-` for standard input.
+    /// textured scene, whose maps are sampled there as at a fragment on
+    /// its own: level 0, magnified), object space; `-` for standard input.
     #[arg(short, long)]
     pub samples: Input,
     /// Which face's colour to print.
@@ -416,10 +441,38 @@ pub enum ValidateTarget {
     Wgsl,
     /// The exact SPIR-V, through passthrough, on Vulkan.
     Spirv,
-    /// The exact GLSL 450, through passthrough, on GL.
+    /// The exact GLSL 450 in wgpu's convention, through passthrough, on wgpu's GL backend.
     Glsl,
-    /// All three.
+    /// GLSL 330 in a desktop GL 3.3 core context over EGL, no wgpu.
+    Gl330,
+    /// GLSL ES 300 in a GLES 3.0 context over EGL, no wgpu.
+    Gles300,
+    /// GLSL ES 300 in headless Chromium's WebGL2.
+    Webgl2,
+    /// wgsl, spirv and glsl: lightc's wgpu harness.
+    Wgpu,
+    /// gl330, gles300 and webgl2: the consumers with no wgpu in front.
+    Consumers,
+    /// All six.
     All,
+}
+
+impl ValidateTarget {
+    /// The runtime's targets.
+    pub fn runtime(self) -> Vec<lightc_runtime::Target> {
+        use lightc_runtime::Target;
+        match self {
+            ValidateTarget::Wgsl => vec![Target::Wgsl],
+            ValidateTarget::Spirv => vec![Target::SpirV],
+            ValidateTarget::Glsl => vec![Target::Glsl],
+            ValidateTarget::Gl330 => vec![Target::Gl330],
+            ValidateTarget::Gles300 => vec![Target::Gles300],
+            ValidateTarget::Webgl2 => vec![Target::WebGl2],
+            ValidateTarget::Wgpu => Target::ALL.to_vec(),
+            ValidateTarget::Consumers => Target::CONSUMERS.to_vec(),
+            ValidateTarget::All => Target::ALL.into_iter().chain(Target::CONSUMERS).collect(),
+        }
+    }
 }
 
 /// `preview --target`.

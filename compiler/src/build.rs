@@ -14,7 +14,8 @@
 //!
 //! [`Builder::generate`] compiles each spec, writes one module per spec
 //! (named after the file stem, or [`Builder::spec_as`]) into `OUT_DIR` and
-//! nowhere else, prints `cargo:rerun-if-changed` for every spec, and writes a
+//! nowhere else, prints `cargo:rerun-if-changed` for every spec and every
+//! image file its maps read (`Image("...")`), and writes a
 //! file only when its content changed, so an unchanged spec leaves the
 //! file's mtime alone and cargo rebuilds nothing. The output holds no
 //! timestamps and no absolute paths: it is byte-identical from run to run
@@ -35,6 +36,8 @@ use crate::{Options, Scene, SpecError};
 /// Generates typed bindings from specs; see the [module docs](self).
 #[derive(Clone, Debug)]
 pub struct Builder {
+    /// Threads compiling the specs (`Builder::jobs`).
+    jobs: usize,
     inputs: Vec<Input>,
     /// `None`: [`Target::defaults`]: WGSL alone with the wgpu items.
     targets: Option<Vec<Target>>,
@@ -53,6 +56,7 @@ enum Input {
 impl Default for Builder {
     fn default() -> Self {
         Builder {
+            jobs: 1,
             inputs: Vec::new(),
             targets: None,
             out_dir: None,
@@ -127,7 +131,8 @@ pub struct Generated {
     /// The modules, in the order the specs were given.
     pub modules: Vec<GeneratedModule>,
     /// The paths given `cargo:rerun-if-changed`, in order (printed unless
-    /// [`Builder::cargo_directives`] turned that off).
+    /// [`Builder::cargo_directives`] turned that off): every spec, then
+    /// the image files each one's maps read.
     pub rerun_if_changed: Vec<PathBuf>,
 }
 
@@ -209,6 +214,18 @@ impl Builder {
         self
     }
 
+    /// Compiles the specs on `jobs` threads (default 1; `0` means one per
+    /// core). The output is the same bytes at any count
+    /// ([`crate::batch`]).
+    pub fn jobs(mut self, jobs: usize) -> Builder {
+        self.jobs = if jobs == 0 {
+            crate::batch::available_jobs()
+        } else {
+            jobs
+        };
+        self
+    }
+
     /// Writes into `dir` instead of `OUT_DIR` (for tests, or a tool that is
     /// not a build script). It is created if missing.
     pub fn out_dir(mut self, dir: impl AsRef<Path>) -> Builder {
@@ -224,6 +241,22 @@ impl Builder {
         self
     }
 
+    /// Prints `cargo:rerun-if-changed` for each path, when asked to.
+    fn print_rerun(&self, paths: &[PathBuf]) {
+        if !self.cargo_directives {
+            return;
+        }
+        let mut stdout = std::io::stdout().lock();
+        for path in paths {
+            // A path with a newline cannot be said to cargo; it is watched
+            // through the package's own change tracking instead.
+            let text = path.display().to_string();
+            if !text.contains('\n') {
+                let _ = writeln!(stdout, "cargo:rerun-if-changed={text}");
+            }
+        }
+    }
+
     /// Compiles every spec and writes its module; see the [module docs](self).
     ///
     /// The `rerun-if-changed` lines are printed first, for every spec, so
@@ -237,7 +270,7 @@ impl Builder {
                 .ok_or(BuildError::NoOutDir)?,
         };
 
-        let rerun_if_changed: Vec<PathBuf> = self
+        let mut rerun_if_changed: Vec<PathBuf> = self
             .inputs
             .iter()
             .filter_map(|input| match input {
@@ -245,19 +278,9 @@ impl Builder {
                 Input::Scene { .. } => None,
             })
             .collect();
-        if self.cargo_directives {
-            let mut stdout = std::io::stdout().lock();
-            for path in &rerun_if_changed {
-                // A path with a newline cannot be said to cargo; it is watched
-                // through the package's own change tracking instead.
-                let text = path.display().to_string();
-                if !text.contains('\n') {
-                    let _ = writeln!(stdout, "cargo:rerun-if-changed={text}");
-                }
-            }
-        }
+        self.print_rerun(&rerun_if_changed);
 
-        let mut outputs: Vec<(String, String)> = Vec::new();
+        let mut loaded: Vec<(String, Scene, Option<String>)> = Vec::new();
         for input in &self.inputs {
             let (name, scene, source_name) = match input {
                 Input::File { path, name } => {
@@ -274,29 +297,45 @@ impl Builder {
                 }
                 Input::Scene { name, scene } => (name.clone(), (**scene).clone(), None),
             };
+            // The maps' image files are inputs too.
+            let images: Vec<PathBuf> = scene
+                .textures
+                .files()
+                .into_iter()
+                .map(|f| f.resolved.clone())
+                .filter(|p| !rerun_if_changed.contains(p))
+                .collect();
+            self.print_rerun(&images);
+            rerun_if_changed.extend(images);
             check_name(&name)?;
-            if outputs.iter().any(|(n, _)| *n == name) {
+            if loaded.iter().any(|(n, _, _)| *n == name) {
                 return Err(BuildError::BadName {
                     name,
                     reason: "two specs generate a module of this name; give one another with spec_as",
                 });
             }
+            loaded.push((name, scene, source_name));
+        }
+        // The compiles, on `jobs` threads; the first error in input order wins.
+        let outputs = crate::batch::map(&loaded, self.jobs, |(name, scene, source_name)| {
             let internal = |source: crate::Error| BuildError::Compile {
                 name: name.clone(),
                 source,
             };
-            let compiled = crate::compile(&scene, &self.options).map_err(internal)?;
+            let compiled = crate::compile(scene, &self.options).map_err(internal)?;
             let options = BindingsOptions {
                 wgpu: self.wgpu,
                 targets: self.targets.clone().unwrap_or_else(|| {
                     Target::defaults(self.wgpu, self.options.form, compiled.scene().accuracy)
                 }),
-                source_name,
+                source_name: source_name.clone(),
             };
             let text = crate::bindings::rust_module(&compiled, &options)
                 .map_err(|e| internal(e.into()))?;
-            outputs.push((name, text));
-        }
+            Ok((name.clone(), text))
+        })
+        .into_iter()
+        .collect::<Result<Vec<(String, String)>, BuildError>>()?;
 
         std::fs::create_dir_all(&out_dir).map_err(|source| BuildError::Io {
             path: out_dir.clone(),

@@ -59,7 +59,10 @@
 //! errors), [`abi`] (what an application binds), [`emit`]'s options,
 //! [`interp`] and [`reference`](mod@reference) (the two evaluators), [`bindings`] and
 //! [`build`], [`samples`] (the `eval` file format), [`brdf`] (the models
-//! read as BRDFs) and [`ir`] (to inspect what a scene compiled to). The
+//! read as BRDFs) and [`ir`] (to inspect what a scene compiled to); for
+//! scenes that change at run time, [`key`] (the [`VariantKey`]), [`cache`]
+//! (the [`Cache`]), [`uber`] (the ubershader) and [`batch`] (many scenes
+//! across cores), described in `docs/variants.md`. The
 //! stages behind them (`lighting`, `lower`) are hidden from these docs:
 //! they are public only for the workspace's runtime and tests.
 //!
@@ -71,12 +74,15 @@
 //! binary is `lightc-cli`.
 
 pub mod abi;
+pub mod batch;
 pub mod bindings;
 pub mod brdf;
 pub mod build;
+pub mod cache;
 pub mod emit;
 pub mod interp;
 pub mod ir;
+pub mod key;
 #[doc(hidden)]
 pub mod lighting;
 #[doc(hidden)]
@@ -85,8 +91,12 @@ pub mod opt;
 pub mod reference;
 pub mod samples;
 pub mod spec;
+pub mod texture;
+pub mod uber;
 
-pub use emit::{EmitError, GlslVersion, SpirvOptions, Stage};
+pub use cache::{Cache, CacheOptions, Lookup};
+pub use emit::{EmitError, GlslOptions, GlslVersion, SpirvOptions, Stage};
+pub use key::VariantKey;
 pub use lighting::Specialize;
 pub use lower::LowerError;
 pub use spec::{Accuracy, Light, LightShape, Material, Model, Scene, Shading, SpecError};
@@ -147,6 +157,8 @@ impl Default for Surface {
 pub struct Options {
     /// SPIR-V output options.
     pub spirv: SpirvOptions,
+    /// GLSL output options.
+    pub glsl: GlslOptions,
     /// How far the shader is specialised to its scene; `Specialize::None`
     /// is the everything-on baseline.
     pub specialize: Specialize,
@@ -176,22 +188,59 @@ pub struct Compiled {
     options: Options,
     program: ir::Program,
     lowered: lower::Lowered,
+    lowering: lower::LowerOptions,
+    /// The spec's texels, made when first asked for (the shaders need none).
+    textures: std::sync::OnceLock<interp::Textures>,
+    /// The module lowered to GL's clip depth, for GL-convention GLSL:
+    /// lowered on first use, so that WGSL and SPIR-V users never pay for it.
+    gl_lowered: std::sync::OnceLock<Result<lower::Lowered, String>>,
 }
 
 /// Compiles a scene to its IR and a validated naga module.
 pub fn compile(scene: &Scene, options: &Options) -> Result<Compiled, Error> {
-    let program = lighting::build(
+    compile_program(scene, options, build_program(scene, options))
+}
+
+/// The scene's lighting program, built and optimised for `options`: the
+/// first half of [`compile`], and all that a [`VariantKey`] needs.
+pub fn build_program(scene: &Scene, options: &Options) -> ir::Program {
+    lighting::build(
         scene,
         lighting::BuildOptions {
             specialize: options.specialize,
         },
-    );
-    let lowered = lower::lower_with(&program, &scene.abi, options.form, scene.shading)?;
+    )
+}
+
+/// How [`compile`] lowers `scene`'s program: in the options' form, under
+/// the scene's ABI, for its shading frequency, in WebGPU's clip depth.
+pub(crate) fn lowering_for(scene: &Scene, options: &Options) -> lower::LowerOptions {
+    lower::LowerOptions {
+        abi: scene.abi.clone(),
+        form: options.form,
+        shading: scene.shading,
+        ..lower::LowerOptions::default()
+    }
+}
+
+/// The second half of [`compile`]: lowers a program built from `scene`
+/// with `options` (by [`build_program`]) in the options' form under the
+/// scene's ABI, and validates the module.
+pub fn compile_program(
+    scene: &Scene,
+    options: &Options,
+    program: ir::Program,
+) -> Result<Compiled, Error> {
+    let lowering = lowering_for(scene, options);
+    let lowered = lower::lower_with(&program, &lowering)?;
     Ok(Compiled {
         scene: scene.clone(),
         options: *options,
         program,
         lowered,
+        lowering,
+        textures: std::sync::OnceLock::new(),
+        gl_lowered: std::sync::OnceLock::new(),
     })
 }
 
@@ -215,9 +264,23 @@ impl Compiled {
         &self.options
     }
 
+    /// The variant key of this shader for `target` (`lightc::key`).
+    pub fn key(&self, target: key::Target) -> VariantKey {
+        key::of_lowering(&self.program, &self.options, &self.lowering, target)
+    }
+
     /// The lighting IR.
     pub fn program(&self) -> &ir::Program {
         &self.program
+    }
+
+    /// The texels the spec's maps give, as the GPU holds them (formats and
+    /// mip chains, `texture::Image`), indexed like `program().textures`:
+    /// what previews, the GPU check and [`Compiled::eval`] bind. The
+    /// shaders sample whatever the application binds instead.
+    pub fn textures(&self) -> &interp::Textures {
+        self.textures
+            .get_or_init(|| self.scene.textures.images().into())
     }
 
     /// The validated naga module and its analysis.
@@ -235,9 +298,16 @@ impl Compiled {
         emit::wgsl(&self.lowered)
     }
 
-    /// A SPIR-V binary holding both entry points.
+    /// A SPIR-V binary holding both entry points, with the options it was
+    /// compiled with.
     pub fn spirv(&self) -> Result<Vec<u32>, EmitError> {
         emit::spirv(&self.lowered, self.options.spirv)
+    }
+
+    /// A SPIR-V binary with other output options (the validation harness
+    /// asks for `point_size`).
+    pub fn spirv_with(&self, options: SpirvOptions) -> Result<Vec<u32>, EmitError> {
+        emit::spirv(&self.lowered, options)
     }
 
     /// The SPIR-V binary's disassembly.
@@ -245,9 +315,38 @@ impl Compiled {
         emit::spirv_disassemble(&self.spirv()?)
     }
 
-    /// GLSL for one stage.
+    /// GLSL for one stage, with the options it was compiled with.
     pub fn glsl(&self, version: GlslVersion, stage: Stage) -> Result<String, EmitError> {
-        emit::glsl(&self.lowered, version, stage)
+        self.glsl_with(version, stage, self.options.glsl)
+    }
+
+    /// GLSL for one stage with other output options (the validation
+    /// harness asks for wgpu's convention on wgpu's GL backend).
+    pub fn glsl_with(
+        &self,
+        version: GlslVersion,
+        stage: Stage,
+        options: GlslOptions,
+    ) -> Result<String, EmitError> {
+        emit::glsl(self.lowered_for(options.depth())?, version, stage, options)
+    }
+
+    /// The module lowered to `depth`: the one [`Compiled::lowered`] holds,
+    /// or GL's, lowered on first use.
+    pub fn lowered_for(&self, depth: lower::ClipDepth) -> Result<&lower::Lowered, EmitError> {
+        if depth == self.lowered.depth {
+            return Ok(&self.lowered);
+        }
+        self.gl_lowered
+            .get_or_init(|| {
+                let options = lower::LowerOptions {
+                    depth,
+                    ..self.lowering.clone()
+                };
+                lower::lower_with(&self.program, &options).map_err(|e| e.to_string())
+            })
+            .as_ref()
+            .map_err(|e| EmitError::Lower(e.clone()))
     }
 
     /// The colour at a sample, with the spec's `model_view` and the IR
@@ -257,14 +356,16 @@ impl Compiled {
     }
 
     /// The uniform values the spec gives: its `model_view` (with the normal
-    /// matrix), an identity projection, and every runtime parameter's value.
+    /// matrix), an identity projection, and every runtime parameter's value
+    /// (0 for an ubershader's switches: every light off).
     pub fn default_uniforms(&self) -> interp::Uniforms<f64> {
-        let params = self
+        let mut params: Vec<[f64; 4]> = self
             .scene
             .dynamic
             .iter()
             .map(|p| p.value(&self.scene))
             .collect();
+        params.resize(self.program.params.len(), [0.0; 4]);
         interp::Uniforms::for_model_view(self.scene.model_view, params)
     }
 
@@ -369,7 +470,9 @@ impl Compiled {
     }
 
     /// The colour at a sample with its texture-space attributes and
-    /// explicit uniform values.
+    /// explicit uniform values, the spec's texels bound. The sample is a
+    /// fragment on its own: a map's coordinate has no derivatives, so it
+    /// is magnified and reads level 0 ([`Compiled::eval_quad`] has them).
     pub fn eval_at(
         &self,
         sample: &Sample,
@@ -378,30 +481,85 @@ impl Compiled {
         precision: Precision,
         uniforms: &interp::Uniforms<f64>,
     ) -> [f64; 4] {
+        let lane = [(*sample, *surface)];
+        self.eval_lanes(&lane, face, precision, uniforms, self.textures())[0]
+    }
+
+    /// The colours of a 2 × 2 quad of fragments (lane order `(x, y)`,
+    /// `(x + 1, y)`, `(x, y + 1)`, `(x + 1, y + 1)`), each at its sample
+    /// and surface, with `textures` bound (`Compiled::textures` for the
+    /// spec's): a map's coordinate takes its derivatives from the lanes'
+    /// differences, as a GPU's do, so the level of detail and the filter
+    /// between levels are those a triangle through the lanes would see.
+    pub fn eval_quad(
+        &self,
+        lanes: &[(Sample, Surface); 4],
+        face: Face,
+        precision: Precision,
+        uniforms: &interp::Uniforms<f64>,
+        textures: &interp::Textures,
+    ) -> [[f64; 4]; 4] {
+        let out = self.eval_lanes(lanes, face, precision, uniforms, textures);
+        [out[0], out[1], out[2], out[3]]
+    }
+
+    fn eval_lanes(
+        &self,
+        lanes: &[(Sample, Surface)],
+        face: Face,
+        precision: Precision,
+        uniforms: &interp::Uniforms<f64>,
+        textures: &interp::Textures,
+    ) -> Vec<[f64; 4]> {
+        fn env<R: ir::Real>(
+            (sample, surface): &(Sample, Surface),
+            front_facing: bool,
+            uniforms: &interp::Uniforms<f64>,
+            textures: &interp::Textures,
+        ) -> interp::Env<R> {
+            interp::Env {
+                position: sample.position.map(R::of),
+                normal: sample.normal.map(R::of),
+                texcoord: surface.texcoord.map(R::of),
+                tangent: surface.tangent.map(R::of),
+                front_facing,
+                uniforms: uniforms.to::<R>(),
+                textures: textures.clone(),
+            }
+        }
+        fn run<R: ir::Real>(
+            program: &ir::Program,
+            lanes: &[(Sample, Surface)],
+            front_facing: bool,
+            uniforms: &interp::Uniforms<f64>,
+            textures: &interp::Textures,
+        ) -> Vec<[f64; 4]> {
+            let color = |values: &[interp::Value<R>]| {
+                values[program.color.index()]
+                    .as_vec4()
+                    .map(|x: R| x.to_f64())
+            };
+            if let [a, b, c, d] = lanes {
+                let envs = [a, b, c, d].map(|l| env::<R>(l, front_facing, uniforms, textures));
+                let none: [Vec<(ir::Handle, interp::Value<R>)>; 4] = Default::default();
+                interp::eval_quad(program, &envs, &none)
+                    .iter()
+                    .map(|v| color(v))
+                    .collect()
+            } else {
+                lanes
+                    .iter()
+                    .map(|l| {
+                        let e = env::<R>(l, front_facing, uniforms, textures);
+                        color(&interp::eval_all(program, &e, &[]))
+                    })
+                    .collect()
+            }
+        }
         let front_facing = face == Face::Front;
         match precision {
-            Precision::F64 => {
-                let env = interp::Env {
-                    position: sample.position,
-                    normal: sample.normal,
-                    texcoord: surface.texcoord,
-                    tangent: surface.tangent,
-                    front_facing,
-                    uniforms: uniforms.clone(),
-                };
-                interp::eval(&self.program, &env)
-            }
-            Precision::F32 => {
-                let env = interp::Env {
-                    position: sample.position.map(|x| x as f32),
-                    normal: sample.normal.map(|x| x as f32),
-                    texcoord: surface.texcoord.map(|x| x as f32),
-                    tangent: surface.tangent.map(|x| x as f32),
-                    front_facing,
-                    uniforms: uniforms.to::<f32>(),
-                };
-                interp::eval(&self.program, &env).map(f64::from)
-            }
+            Precision::F64 => run::<f64>(&self.program, lanes, front_facing, uniforms, textures),
+            Precision::F32 => run::<f32>(&self.program, lanes, front_facing, uniforms, textures),
         }
     }
 }

@@ -223,6 +223,7 @@ fn two_hundred_random_scenes_on_every_target() {
             PlanOptions {
                 points: true,
                 triangles: 4,
+                ..PlanOptions::default()
             },
         );
         for target in Target::ALL {
@@ -484,6 +485,7 @@ fn every_numerical_guard_holds_on_every_target() {
                 PlanOptions {
                     points: true,
                     triangles: 0,
+                    ..PlanOptions::default()
                 },
             );
             for target in Target::ALL {
@@ -544,10 +546,13 @@ fn a_broken_colour_fails_the_check() {
         PlanOptions {
             points: true,
             triangles: 2,
+            ..PlanOptions::default()
         },
     );
     for target in Target::ALL {
-        let gpu_ = devices.get(target.backend()).expect("opened above");
+        let gpu_ = devices
+            .get(target.backend().expect("a wgpu target"))
+            .expect("opened above");
         let report = plan.run(&compiled_off, gpu_, target).expect("runs");
         assert!(
             !report.passed() && report.failed > 0,
@@ -653,6 +658,7 @@ fn dynamic_light_uniforms_take_several_values() {
             PlanOptions {
                 points: true,
                 triangles: 4,
+                ..PlanOptions::default()
             },
         );
         for target in Target::ALL {

@@ -153,9 +153,12 @@ fn check_scene(devices: &Devices, rng: &mut Rng, name: &str, scene: &Scene, tall
         &whole,
         &samples(scene, 64),
         &uniforms,
+        // The precision any conforming Vulkan or GL adapter may have: one
+        // plan serves every backend, for the agreement.
         PlanOptions {
             points: true,
             triangles: 8,
+            ..PlanOptions::default()
         },
     );
     // The whole shaders' reports on each backend, for the agreement.
@@ -172,7 +175,8 @@ fn check_scene(devices: &Devices, rng: &mut Rng, name: &str, scene: &Scene, tall
         match target {
             Target::Wgsl => wgsl = Some(report),
             Target::Glsl => glsl = Some(report),
-            Target::SpirV => {}
+            // `Target::accepting` gives the wgpu targets alone.
+            Target::SpirV | Target::Gl330 | Target::Gles300 | Target::WebGl2 => {}
         }
     }
     let choice = user_choice(rng, &module);

@@ -112,6 +112,7 @@ pub fn scene(rng: &mut Rng) -> Scene {
         lights: (0..light_count).map(|_| light(rng)).collect(),
         textures: Default::default(),
         abi: Default::default(),
+        output: lightc::spec::Output::Linear,
         fog: if rng.chance(0.25) {
             Some(fog(rng))
         } else {
@@ -639,7 +640,8 @@ pub fn all_params(scene: &Scene) -> Vec<Param> {
 /// A random ABI for `scene` that passes `spec::check`: distinct locations
 /// with random formats wide enough, random names, the uniform block, the
 /// transforms (lightc's block, or an application struct half the time)
-/// and the textures in random groups. With `dense`, each group's bindings
+/// and the textures (their samplers, the further ones after the maps
+/// included) in random groups. With `dense`, each group's bindings
 /// are 0, 1, 2, ... (what passthrough SPIR-V on wgpu needs); otherwise
 /// some are left with gaps.
 pub fn abi(rng: &mut Rng, scene: &Scene, dense: bool) -> lightc::abi::Abi {
@@ -668,6 +670,15 @@ pub fn abi(rng: &mut Rng, scene: &Scene, dense: bool) -> lightc::abi::Abi {
     let user = rng.chance(0.5);
     let block = !user || !scene.dynamic.is_empty();
     let maps = scene.textures.count();
+    // Maps sampled another way than the first take further samplers after
+    // the maps (`abi::texture_layout`): the textures' run holds them too.
+    let samplers = if maps > 0 {
+        lightc::build_program(scene, &lightc::Options::default())
+            .samplers
+            .len() as u32
+    } else {
+        0
+    };
     // Each resource, by group; then bindings in a random order per group.
     let mut group = || rng.below(lightc::abi::MAX_GROUP as usize + 1) as u32;
     let (block_group, transforms_group, textures_group) = (group(), group(), group());
@@ -702,7 +713,11 @@ pub fn abi(rng: &mut Rng, scene: &Scene, dense: bool) -> lightc::abi::Abi {
                     binding: next,
                 },
             ));
-            next += if item == Item::Textures { maps + 1 } else { 1 };
+            next += if item == Item::Textures {
+                maps + samplers
+            } else {
+                1
+            };
         }
     }
     let slot = |item| slots.iter().find(|(i, _)| *i == item).map(|(_, s)| *s);

@@ -18,12 +18,7 @@ pub fn run(args: ValidateArgs) -> anyhow::Result<()> {
         ));
     }
     let scene = io::load(&args.spec)?;
-    let targets: Vec<Target> = match args.target {
-        ValidateTarget::Wgsl => vec![Target::Wgsl],
-        ValidateTarget::Spirv => vec![Target::SpirV],
-        ValidateTarget::Glsl => vec![Target::Glsl],
-        ValidateTarget::All => Target::ALL.to_vec(),
-    };
+    let targets: Vec<Target> = args.target.runtime();
     let options = ValidateOptions {
         samples: args.samples,
         model_views: args.model_views,
@@ -39,9 +34,12 @@ pub fn run(args: ValidateArgs) -> anyhow::Result<()> {
     let mut failed = false;
     let mut out = String::new();
     if args.form == FormArg::Module {
-        if args.target != ValidateTarget::All && args.target != ValidateTarget::Wgsl {
+        if !matches!(
+            args.target,
+            ValidateTarget::All | ValidateTarget::Wgpu | ValidateTarget::Wgsl
+        ) {
             return Err(usage(
-                "the module form is WGSL only: give --target wgsl or all with --form module",
+                "the module form is WGSL only: give --target wgsl, wgpu or all with --form module",
             ));
         }
         let mut backends = vec![lightc_runtime::Backend::Vulkan];
@@ -67,9 +65,10 @@ pub fn run(args: ValidateArgs) -> anyhow::Result<()> {
     } else {
         targets
     };
-    let dense = lightc::compile(&scene, &compile_options)?
-        .interface()
-        .is_dense();
+    let whole = lightc::compile(&scene, &compile_options)?;
+    let dense = whole.interface().is_dense();
+    let user_transforms = whole.abi().user_transforms().is_some();
+    let mut accepted = Vec::new();
     for &t in &whole_targets {
         if t == Target::SpirV && !dense {
             // Said in the table, not skipped silently.
@@ -79,28 +78,41 @@ pub fn run(args: ValidateArgs) -> anyhow::Result<()> {
                  such SPIR-V through passthrough (a Vulkan application binding these numbers \
                  can; spirv-val checks the module)\n",
             );
-            continue;
-        }
-        if !t.accepts(scene.accuracy) {
+        } else if t.backend().is_none() && user_transforms {
+            out.push_str(&format!(
+                "{}: skipped: the ABI takes the transforms from a struct of the application's, \
+                 and the consumers bind one uniform buffer to every block (the wgpu targets \
+                 bind each block at its slot)\n",
+                t.name()
+            ));
+        } else if t.accepts(scene.accuracy) {
+            accepted.push(t);
+        } else {
             // Said in the table, not skipped silently: GLSL has no f16 here.
-            out.push_str(
-                "glsl: skipped: the `Half` accuracy tier computes in f16, \
-                 which lightc's GLSL output cannot express (WGSL and SPIR-V are checked)\n",
-            );
-            continue;
+            out.push_str(&format!(
+                "{}: skipped: the `Half` accuracy tier computes in f16, \
+                 which lightc's GLSL output cannot express (the wgsl and spirv targets take it)\n",
+                t.name()
+            ));
         }
-        let reports =
-            lightc_runtime::validate_scene(&scene, &compile_options, &options, &devices, &[t])
-                .map_err(|e| input(format!("error: {}: {e}", t.name())))?;
-        for report in reports {
-            let adapter = format!("{:?}: {}", t.backend(), report.adapter);
-            if !adapters.contains(&adapter) {
-                out.push_str(&format!("adapter {adapter}\n"));
-                adapters.push(adapter);
-            }
-            failed |= !report.passed();
-            out.push_str(&report.details());
+    }
+    // One plan per shading frequency serves every target.
+    let mut reports =
+        lightc_runtime::validate_scene(&scene, &compile_options, &options, &devices, &accepted)
+            .map_err(|e| input(format!("error: {e}")))?;
+    // Target by target, as asked, each frequency in validate_scene's order.
+    reports.sort_by_key(|r| accepted.iter().position(|&t| t == r.target));
+    for report in reports {
+        let adapter = match report.target.backend() {
+            Some(backend) => format!("{backend:?}: {}", report.adapter),
+            None => format!("{}: {}", report.target.name(), report.adapter),
+        };
+        if !adapters.contains(&adapter) {
+            out.push_str(&format!("adapter {adapter}\n"));
+            adapters.push(adapter);
         }
+        failed |= !report.passed();
+        out.push_str(&report.details());
     }
     io::write_stdout(out.as_bytes())?;
     if failed {

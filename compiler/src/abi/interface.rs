@@ -30,8 +30,11 @@ pub enum ResourceKind {
     },
     /// The application's transforms struct: 176 bytes.
     Transforms,
-    /// The non-filtering sampler.
-    Sampler,
+    /// A sampler, as a sampling declaration describes it.
+    Sampler {
+        /// Its index in `Program::samplers`.
+        index: u16,
+    },
     /// A texture map: `texture_2d<f32>`, or `texture_cube<f32>`.
     Texture {
         /// Its index in `Program::textures`.
@@ -211,11 +214,18 @@ impl Interface {
             });
         }
         if !program.textures.is_empty() {
-            resources.push(Resource {
-                slot: abi.textures.sampler_slot(),
-                name: abi.global_name(form, super::SAMPLER_VAR),
-                kind: ResourceKind::Sampler,
-            });
+            for (index, sampler) in program.samplers.iter().enumerate() {
+                resources.push(Resource {
+                    slot: Slot {
+                        group: abi.textures.group,
+                        binding: sampler.binding,
+                    },
+                    name: abi.global_name(form, &sampler.name),
+                    kind: ResourceKind::Sampler {
+                        index: index as u16,
+                    },
+                });
+            }
             for (index, texture) in program.textures.iter().enumerate() {
                 resources.push(Resource {
                     slot: Slot {
@@ -268,9 +278,16 @@ impl Interface {
         self.find(|k| k == ResourceKind::Transforms)
     }
 
-    /// The sampler, for a textured scene.
+    /// The first sampler, for a textured scene (the ABI's sampler slot).
     pub fn sampler(&self) -> Option<&Resource> {
-        self.find(|k| k == ResourceKind::Sampler)
+        self.find(|k| k == ResourceKind::Sampler { index: 0 })
+    }
+
+    /// The samplers, in binding order.
+    pub fn samplers(&self) -> impl Iterator<Item = &Resource> {
+        self.resources
+            .iter()
+            .filter(|r| matches!(r.kind, ResourceKind::Sampler { .. }))
     }
 
     /// The texture maps, in binding order.
@@ -316,7 +333,7 @@ impl Interface {
             let counter = match resource.kind {
                 ResourceKind::Uniforms { .. } | ResourceKind::Transforms => &mut buffers,
                 ResourceKind::Texture { .. } => &mut textures,
-                ResourceKind::Sampler => continue,
+                ResourceKind::Sampler { .. } => continue,
             };
             units.push((resource.slot, *counter));
             *counter += 1;

@@ -2,7 +2,8 @@
 //! `create_shader_module`, `vertex_state`, `fragment_state` and
 //! `create_pipeline_layout`; for both forms each bind group's layout
 //! entries, layout and `create_*bind_group`, the uniform buffer, and for a
-//! textured scene the texture format and the sampler.
+//! textured scene each sampler's descriptor and each map's format and
+//! texture descriptor.
 //!
 //! A bind group's functions are named after what it holds: the group of
 //! lightc's uniform block has `bind_group_layout_entries`,
@@ -12,9 +13,9 @@
 
 use super::literal::string_literal;
 use super::template::{doc, render};
-use super::textures::{uses_tangent, uses_texcoord};
-use crate::Compiled;
+use super::textures::{describe, sampler_constant, uses_tangent, uses_texcoord};
 use crate::abi::{Resource, ResourceKind};
+use crate::{Compiled, ir};
 
 const WGPU: &str = include_str!("templates/wgpu.rs.in");
 const SHADER_MODULE: &str = include_str!("templates/shader_module.rs.in");
@@ -29,6 +30,8 @@ const VERTEX_ATTRIBUTES: &str = include_str!("templates/vertex_attributes.rs.in"
 const VERTEX_ATTRIBUTE: &str = include_str!("templates/vertex_attribute.rs.in");
 const VERTEX_BUFFER_LAYOUT: &str = include_str!("templates/vertex_buffer_layout.rs.in");
 const TEXTURE_ENTRY: &str = include_str!("templates/texture_entry.rs.in");
+const SAMPLER_DESCRIPTOR: &str = include_str!("templates/sampler_descriptor.rs.in");
+const TEXTURE_DESCRIPTOR: &str = include_str!("templates/texture_descriptor.rs.in");
 
 /// The doc of `SURFACE_ATTRIBUTES`, one attribute.
 const SURFACE_DOC: &str =
@@ -149,7 +152,7 @@ fn what(resources: &[&Resource]) -> String {
         .map(|r| match r.kind {
             ResourceKind::Uniforms { .. } => "the uniform block".to_owned(),
             ResourceKind::Transforms => "the transforms struct".to_owned(),
-            ResourceKind::Sampler => "the sampler".to_owned(),
+            ResourceKind::Sampler { index } => format!("sampler {index}"),
             ResourceKind::Texture { index, .. } => format!("texture {index}"),
         })
         .collect();
@@ -160,6 +163,7 @@ fn what(resources: &[&Resource]) -> String {
 fn bind_group(compiled: &Compiled, group: u32) -> String {
     let resources: Vec<&Resource> = compiled.interface().group(group).collect();
     let textures = &compiled.program().textures;
+    let samplers = &compiled.program().samplers;
     let mut entries = String::new();
     let mut params = String::new();
     let mut bind_entries = String::new();
@@ -193,22 +197,45 @@ fn bind_group(compiled: &Compiled, group: u32) -> String {
                     "    transforms: &wgpu::Buffer,\n".to_owned(),
                 )
             }
-            ResourceKind::Sampler => {
-                entries.push_str(SAMPLER_ENTRY);
-                described.push("the non-filtering sampler at [`SAMPLER_BINDING`]".to_owned());
+            ResourceKind::Sampler { index } => {
+                let k = usize::from(index);
+                let sampler = &samplers[k];
+                let constant = sampler_constant(k, sampler);
+                let (kind, what) = if sampler.sampler.filters() {
+                    ("Filtering", "filtering")
+                } else {
+                    ("NonFiltering", "non-filtering")
+                };
+                entries.push_str(&render(
+                    SAMPLER_ENTRY,
+                    &[("constant", &constant), ("kind", kind)],
+                ));
+                described.push(format!("the {what} sampler at [`{constant}`]"));
+                // The first is `sampler`, each further one its own name
+                // (`normal_map_sampler`).
+                let param = if k == 0 { "sampler" } else { &sampler.name };
                 (
-                    "SAMPLER_BINDING".to_owned(),
-                    "wgpu::BindingResource::Sampler(sampler)".to_owned(),
-                    "    sampler: &wgpu::Sampler,\n".to_owned(),
+                    constant,
+                    format!("wgpu::BindingResource::Sampler({param})"),
+                    format!("    {param}: &wgpu::Sampler,\n"),
                 )
             }
             ResourceKind::Texture { index, cube } => {
-                let name = &textures[usize::from(index)].name;
+                let texture = &textures[usize::from(index)];
+                let name = &texture.name;
                 let upper = name.to_uppercase();
                 let dimension = if cube { "Cube" } else { "D2" };
+                let filterable = samplers[usize::from(texture.sampler)]
+                    .sampler
+                    .filters()
+                    .to_string();
                 entries.push_str(&render(
                     TEXTURE_ENTRY,
-                    &[("upper", &upper), ("dimension", dimension)],
+                    &[
+                        ("upper", &upper),
+                        ("dimension", dimension),
+                        ("filterable", &filterable),
+                    ],
                 ));
                 described.push(format!("`{name}` at [`{upper}_BINDING`]"));
                 (
@@ -317,5 +344,87 @@ fn texture_items(compiled: &Compiled) -> String {
     } else {
         "\n".to_owned()
     };
-    render(WGPU_TEXTURES, &[("surface_items", &surface)])
+    let program = compiled.program();
+    let samplers: String = program
+        .samplers
+        .iter()
+        .enumerate()
+        .map(|(k, s)| sampler_descriptor(k, s))
+        .collect();
+    let descriptors: String = program
+        .textures
+        .iter()
+        .zip(compiled.textures().iter())
+        .map(|(t, image)| {
+            let upper = t.name.to_uppercase();
+            let function = format!("{}_descriptor", t.name);
+            let layers = image.layers().to_string();
+            let view_note = if t.is_cube() {
+                ", viewed with `dimension: Some(wgpu::TextureViewDimension::Cube)`"
+            } else {
+                ""
+            };
+            let values = [
+                ("name", t.name.as_str()),
+                ("upper", upper.as_str()),
+                ("function", &function),
+                ("format", image.format().name()),
+                ("layers", &layers),
+                ("view_note", view_note),
+            ];
+            render(TEXTURE_DESCRIPTOR, &values)
+        })
+        .collect();
+    render(
+        WGPU_TEXTURES,
+        &[
+            ("surface_items", &surface),
+            ("samplers", &samplers),
+            ("textures", &descriptors),
+        ],
+    )
+}
+
+/// Sampler `k`'s `wgpu::SamplerDescriptor` function: `sampler_descriptor`
+/// for the first, `NAME_descriptor` for the others.
+fn sampler_descriptor(k: usize, s: &ir::SamplerDecl) -> String {
+    let function = if k == 0 {
+        "sampler_descriptor".to_owned()
+    } else {
+        format!("{}_descriptor", s.name)
+    };
+    let address = |a: ir::Address| match a {
+        ir::Address::Repeat => "Repeat",
+        ir::Address::ClampToEdge => "ClampToEdge",
+        ir::Address::MirroredRepeat => "MirrorRepeat",
+    };
+    let filter = |f: ir::Filter| match f {
+        ir::Filter::Nearest => "Nearest",
+        ir::Filter::Linear => "Linear",
+    };
+    let sampler = &s.sampler;
+    let constant = sampler_constant(k, s);
+    let description = describe(sampler);
+    let values = [
+        ("name", s.name.as_str()),
+        ("constant", &constant),
+        ("description", &description),
+        ("function", &function),
+        ("address_u", address(sampler.address[0])),
+        ("address_v", address(sampler.address[1])),
+        ("filter", filter(sampler.filter)),
+        (
+            "mipmap_filter",
+            filter(sampler.mipmaps.unwrap_or(ir::Filter::Nearest)),
+        ),
+        (
+            "lod_max",
+            if sampler.mipmaps.is_some() {
+                "32.0"
+            } else {
+                "0.0"
+            },
+        ),
+    ];
+    render(SAMPLER_DESCRIPTOR, &values)
 }

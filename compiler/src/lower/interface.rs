@@ -1,11 +1,11 @@
 //! The shader interface in naga's terms: the bindings of attributes,
 //! varyings and the colour output, and the declarations of the uniform
-//! block, the application's transforms and the textures, as the scene's
-//! [`Abi`] places and names them.
+//! block, the application's transforms, the samplers and the textures, as
+//! the scene's [`Abi`] places and names them.
 
 use naga::{Binding, Handle, Interpolation, Module, Sampling, Span, StructMember, TypeInner};
 
-use crate::abi::{Abi, Form, SAMPLER_VAR, Slot, UniformLayout, UserTransforms};
+use crate::abi::{Abi, Form, Slot, UniformLayout, UserTransforms};
 
 /// The uniform block's names and slot.
 pub(super) struct BlockNames {
@@ -132,18 +132,23 @@ pub(super) fn add_user_transforms(
     )
 }
 
-/// Declares the sampler and one `texture_2d<f32>` (`texture_cube<f32>` for
-/// a cube map) per texture (in order),
-/// or nothing for a program without textures.
+/// The samplers' globals and the textures', each in binding order.
+pub(super) type TextureGlobals = (
+    Vec<Handle<naga::GlobalVariable>>,
+    Vec<Handle<naga::GlobalVariable>>,
+);
+
+/// Declares each sampler, then one `texture_2d<f32>` (`texture_cube<f32>`
+/// for a cube map) per texture, in the ABI's textures group at the
+/// bindings `abi::texture_layout` gave them; nothing for a program without
+/// textures.
 pub(super) fn add_textures(
     module: &mut Module,
+    samplers: &[crate::ir::SamplerDecl],
     textures: &[crate::ir::Texture],
     abi: &Abi,
     form: Form,
-) -> Option<(
-    Handle<naga::GlobalVariable>,
-    Vec<Handle<naga::GlobalVariable>>,
-)> {
+) -> Option<TextureGlobals> {
     if textures.is_empty() {
         return None;
     }
@@ -164,12 +169,17 @@ pub(super) fn add_textures(
             Span::UNDEFINED,
         )
     };
-    let sampler = resource(
-        module,
-        SAMPLER_VAR,
-        abi.textures.sampler,
-        TypeInner::Sampler { comparison: false },
-    );
+    let samplers = samplers
+        .iter()
+        .map(|s| {
+            resource(
+                module,
+                &s.name,
+                s.binding,
+                TypeInner::Sampler { comparison: false },
+            )
+        })
+        .collect();
     let images = textures
         .iter()
         .map(|t| {
@@ -192,5 +202,5 @@ pub(super) fn add_textures(
             )
         })
         .collect();
-    Some((sampler, images))
+    Some((samplers, images))
 }

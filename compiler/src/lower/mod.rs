@@ -25,10 +25,18 @@
 //! and the SPIR-V writer the `Float16` capability. The ABI stays `f32`:
 //! uniforms, attributes and varyings never hold `f16`. A program without
 //! `f16` nodes is lowered exactly as before the tier existed.
+//!
+//! The clip position leaves the vertex stage in WebGPU's clip space (depth
+//! 0 to 1), or, with [`ClipDepth::MinusOneToOne`], in GL's: the lowering
+//! then writes `(x, y, 2z − w, w)`, so that GL's depth range maps the same
+//! points to the same window depth. That module is the GLSL writer's input
+//! for plain GL and WebGL2 (`emit::glsl`); WGSL, SPIR-V and the GLSL for
+//! wgpu's GL backend read the WebGPU one.
 
 mod interface;
 mod module;
 
+use interface::TextureGlobals;
 use naga::{
     Binding, BuiltIn, Expression, Function, FunctionArgument, FunctionResult, Handle, Literal,
     MathFunction, Module, Span, Statement, StructMember, TypeInner, VectorSize, proc::Emitter,
@@ -50,6 +58,21 @@ pub enum LowerError {
     /// lightc bug: a function would need the transforms or the attributes).
     #[error("cannot lower the module form: {0}")]
     Module(String),
+    /// `LowerOptions::overrides` named a parameter that is not a scalar.
+    #[error("parameter {0} cannot be an override: only a scalar parameter can")]
+    Override(u16),
+}
+
+/// The clip-space depth convention the vertex stage writes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum ClipDepth {
+    /// WebGPU's, Vulkan's, D3D's and Metal's: `0 ≤ z ≤ w`; the IR's own
+    /// clip position, unchanged.
+    #[default]
+    ZeroToOne,
+    /// GL's: `−w ≤ z ≤ w`. The lowering writes `z' = 2z − w` (GL's default
+    /// depth range then puts `z/w = ½` at window depth ½, as WebGPU does).
+    MinusOneToOne,
 }
 
 /// A lowered module and the validator's analysis, which every backend needs.
@@ -69,6 +92,8 @@ pub struct Lowered {
     pub interface: Interface,
     /// The ABI it was lowered with.
     pub abi: Abi,
+    /// The clip-space depth its vertex stage writes.
+    pub depth: ClipDepth,
 }
 
 /// Whether naga's WGSL writer would rename `name` for being a WGSL
@@ -87,32 +112,58 @@ pub fn layout_for(program: &Program, abi: &Abi, form: Form) -> abi::UniformLayou
     abi::layout(&program.params, transforms, &abi.uniforms.member_prefix)
 }
 
-/// Lowers a verified program with lightc's default ABI, as whole shaders.
-pub fn lower(program: &Program) -> Result<Lowered, LowerError> {
-    lower_with(
-        program,
-        &Abi::default(),
-        Form::Whole,
-        crate::Shading::default(),
-    )
+/// How a program is lowered beyond what it says itself.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Hash)]
+pub struct LowerOptions {
+    /// The clip-space depth the vertex stage writes.
+    pub depth: ClipDepth,
+    /// Scalar runtime parameters (indices into `Program::params`) read as
+    /// WGSL `override` constants, named by their identifiers and without
+    /// defaults, instead of from the uniform block: the ubershader's
+    /// switches (`docs/variants.md`). They keep their members in the block,
+    /// so both forms take the same bytes; naga's SPIR-V and GLSL writers
+    /// refuse a module with overrides, so such a module is WGSL only. Whole
+    /// shaders only: the module form refuses them.
+    pub overrides: Vec<u16>,
+    /// The ABI: locations, formats, slots and names (lightc's by default).
+    pub abi: Abi,
+    /// Whole shaders, or the module form's functions.
+    pub form: Form,
+    /// The frequency the program was built for, which the module form's
+    /// functions follow.
+    pub shading: crate::Shading,
 }
 
-/// Lowers a verified program in `form` under `abi` and validates the
-/// result with naga. `shading` is the frequency the program was built
-/// for, which the module form's functions follow.
-pub fn lower_with(
-    program: &Program,
-    abi: &Abi,
-    form: Form,
-    shading: crate::Shading,
-) -> Result<Lowered, LowerError> {
+/// Lowers a verified program with lightc's default ABI, as whole shaders
+/// in WebGPU's clip space, and validates the result with naga.
+pub fn lower(program: &Program) -> Result<Lowered, LowerError> {
+    lower_with(program, &LowerOptions::default())
+}
+
+/// Lowers a verified program with `options` (its form, under its ABI) and
+/// validates the result.
+pub fn lower_with(program: &Program, options: &LowerOptions) -> Result<Lowered, LowerError> {
     program.verify()?;
+    if let Some(&bad) = options
+        .overrides
+        .iter()
+        .find(|&&i| program.params.get(i as usize).is_none_or(|p| p.width != 1))
+    {
+        return Err(LowerError::Override(bad));
+    }
     let half = program.nodes.iter().any(|node| node.ty.is_half());
+    let abi = &options.abi;
+    let form = options.form;
+    if form == Form::Module && !options.overrides.is_empty() {
+        return Err(LowerError::Module(
+            "override constants (the ubershader's switches) are for whole shaders only".into(),
+        ));
+    }
     let layout = layout_for(program, abi, form);
     let (module, functions) = match form {
-        Form::Whole => (build_module(program, half, abi, &layout), None),
+        Form::Whole => (build_module(program, half, options, &layout), None),
         Form::Module => {
-            let (module, functions) = module::build(program, half, abi, &layout, shading)?;
+            let (module, functions) = module::build(program, half, abi, &layout, options.shading)?;
             (module, Some(functions))
         }
     };
@@ -134,6 +185,7 @@ pub fn lower_with(
         half,
         interface,
         abi: abi.clone(),
+        depth: options.depth,
     })
 }
 
@@ -214,14 +266,11 @@ fn vector_size(n: usize) -> VectorSize {
 }
 
 /// The module's globals: the uniform block, the application's
-/// transforms and the textures, as the ABI places them.
+/// transforms, the samplers and the textures, as the ABI places them.
 struct Globals {
     uniforms: Option<Handle<naga::GlobalVariable>>,
     transforms: Option<Handle<naga::GlobalVariable>>,
-    textures: Option<(
-        Handle<naga::GlobalVariable>,
-        Vec<Handle<naga::GlobalVariable>>,
-    )>,
+    textures: Option<TextureGlobals>,
 }
 
 fn declare_globals(
@@ -248,7 +297,7 @@ fn declare_globals(
         )),
         _ => None,
     };
-    let textures = interface::add_textures(module, &program.textures, abi, form);
+    let textures = interface::add_textures(module, &program.samplers, &program.textures, abi, form);
     Globals {
         uniforms,
         transforms,
@@ -256,10 +305,35 @@ fn declare_globals(
     }
 }
 
-fn build_module(program: &Program, half: bool, abi: &Abi, layout: &abi::UniformLayout) -> Module {
+fn build_module(
+    program: &Program,
+    half: bool,
+    options: &LowerOptions,
+    layout: &abi::UniformLayout,
+) -> Module {
+    let LowerOptions {
+        depth,
+        overrides,
+        abi,
+        ..
+    } = options;
     let mut module = Module::default();
     let types = Types::new(&mut module, half);
     let globals = declare_globals(&mut module, &types, program, abi, Form::Whole, layout);
+    let mut override_of = vec![None; program.params.len()];
+    for &index in overrides {
+        // `lower_with` checked that it is a scalar.
+        let param = &program.params[index as usize];
+        override_of[index as usize] = Some(module.overrides.append(
+            naga::Override {
+                name: Some(param.ident.clone()),
+                id: None,
+                ty: types.f32,
+                init: None,
+            },
+            Span::UNDEFINED,
+        ));
+    }
     let stages = program.stages();
     let varyings = program.varyings();
     let uses_facing = program.uses(&Expr::Builtin(Builtin::FrontFacing));
@@ -302,6 +376,7 @@ fn build_module(program: &Program, half: bool, abi: &Abi, layout: &abi::UniformL
 
     // Vertex entry point.
     let mut vs = FunctionLowerer::new(program, &stages, &types, layout, &globals);
+    vs.overrides = override_of.clone();
     let attribute = |vs: &mut FunctionLowerer<'_>, kind: AttributeKind| {
         let choice = abi.attributes.get(kind);
         let index = vs.function.arguments.len() as u32;
@@ -328,7 +403,12 @@ fn build_module(program: &Program, half: bool, abi: &Abi, layout: &abi::UniformL
         _ => unreachable!("varyings() returns varyings"),
     }));
     vs.lower_reachable(&roots, Stage::Vertex);
-    let mut parts = vec![vs.value(program.position)];
+    let clip = vs.value(program.position);
+    let clip = match depth {
+        ClipDepth::ZeroToOne => clip,
+        ClipDepth::MinusOneToOne => vs.gl_depth(clip),
+    };
+    let mut parts = vec![clip];
     parts.extend(roots[1..].iter().map(|&h| vs.value(h)));
     let result = vs.emitted(Expression::Compose {
         ty: output_ty,
@@ -345,6 +425,7 @@ fn build_module(program: &Program, half: bool, abi: &Abi, layout: &abi::UniformL
 
     // Fragment entry point: each varying, then front_facing when used.
     let mut fs = FunctionLowerer::new(program, &stages, &types, layout, &globals);
+    fs.overrides = override_of;
     for (location, &v) in varyings.iter().enumerate() {
         let index = fs.function.arguments.len() as u32;
         fs.function.arguments.push(FunctionArgument {
@@ -413,6 +494,8 @@ struct FunctionLowerer<'a> {
     /// The uniform block's and the transforms' global expressions, once used.
     global: Option<Handle<Expression>>,
     transforms: Option<Handle<Expression>>,
+    /// The override each parameter is read from, if it is one.
+    overrides: Vec<Option<Handle<naga::Override>>>,
 }
 
 impl<'a> FunctionLowerer<'a> {
@@ -439,6 +522,7 @@ impl<'a> FunctionLowerer<'a> {
             attributes: Vec::new(),
             global: None,
             transforms: None,
+            overrides: Vec::new(),
         }
     }
 
@@ -616,11 +700,12 @@ impl<'a> FunctionLowerer<'a> {
             Expr::Input(input) => self.attribute(input),
             Expr::Sample { texture, coord } => {
                 let coordinate = v(coord);
-                let (sampler, images) = self.globals.textures.clone().expect("textures declared");
+                let (samplers, images) = self.globals.textures.clone().expect("textures declared");
+                let sampler = samplers[self.program.textures[texture as usize].sampler as usize];
                 let image = self.pre_emitted(Expression::GlobalVariable(images[texture as usize]));
                 let sampler = self.pre_emitted(Expression::GlobalVariable(sampler));
-                // Level 0 explicitly: the textures have one level, and an
-                // explicit level needs no derivatives (any stage, any control flow).
+                // `textureSample`: the level of detail from the coordinate's
+                // derivatives, under the sampler's filters and clamps.
                 self.emitted(Expression::ImageSample {
                     image,
                     sampler,
@@ -628,14 +713,36 @@ impl<'a> FunctionLowerer<'a> {
                     coordinate,
                     array_index: None,
                     offset: None,
-                    level: naga::SampleLevel::Zero,
+                    level: naga::SampleLevel::Auto,
                     depth_ref: None,
                     clamp_to_edge: false,
+                })
+            }
+            Expr::TextureSize(texture) => {
+                let (_, images) = self.globals.textures.clone().expect("textures declared");
+                let image = self.pre_emitted(Expression::GlobalVariable(images[texture as usize]));
+                let size = self.emitted(Expression::ImageQuery {
+                    image,
+                    query: naga::ImageQuery::Size { level: None },
+                });
+                self.emitted(Expression::As {
+                    expr: size,
+                    kind: naga::ScalarKind::Float,
+                    convert: Some(4),
                 })
             }
             Expr::Builtin(Builtin::FrontFacing) => {
                 let index = self.facing.expect("front_facing argument declared");
                 self.pre_emitted(Expression::FunctionArgument(index))
+            }
+            Expr::Uniform(ir::Uniform::Param { index, .. })
+                if self
+                    .overrides
+                    .get(index as usize)
+                    .is_some_and(Option::is_some) =>
+            {
+                let o = self.overrides[index as usize].expect("checked above");
+                self.pre_emitted(Expression::Override(o))
             }
             Expr::Uniform(u) => self.uniform(u),
             Expr::Varying(_) => unreachable!("varyings are bound as fragment arguments"),
@@ -765,6 +872,29 @@ impl<'a> FunctionLowerer<'a> {
                 })
             }
         }
+    }
+
+    /// `(x, y, 2z − w, w)` of a clip position: WebGPU's depth in GL's
+    /// clip space. `2z` is exact, so the one rounding is the subtraction's,
+    /// as in naga's own `gl_Position.z * 2.0 - gl_Position.w`.
+    fn gl_depth(&mut self, clip: Handle<Expression>) -> Handle<Expression> {
+        let two = self.pre_emitted(Expression::Literal(Literal::F32(2.0)));
+        let [x, y, z, w] =
+            [0, 1, 2, 3].map(|index| self.emitted(Expression::AccessIndex { base: clip, index }));
+        let doubled = self.emitted(Expression::Binary {
+            op: naga::BinaryOperator::Multiply,
+            left: z,
+            right: two,
+        });
+        let depth = self.emitted(Expression::Binary {
+            op: naga::BinaryOperator::Subtract,
+            left: doubled,
+            right: w,
+        });
+        self.emitted(Expression::Compose {
+            ty: self.types.vectors[2],
+            components: vec![x, y, depth, w],
+        })
     }
 
     fn finish(mut self, value: Handle<Expression>, result: FunctionResult, name: &str) -> Function {

@@ -70,6 +70,8 @@ pub enum SpecErrorKind {
     AbiCollision,
     /// A vertex format with fewer components than its attribute has.
     WrongFormat,
+    /// A map's image file cannot be read, or is not a PNG lightc decodes.
+    Image,
 }
 
 /// The source line shown under a diagnostic, and where the caret goes on it.

@@ -321,32 +321,20 @@ async fn render_async(
         uniforms.as_bytes(),
         wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
     );
-    let [width, height] = lighting::DIFFUSE_MAP_SIZE;
+    // The spec's checker, in its own format (`DIFFUSE_MAP_FORMAT`), with
+    // the descriptor the bindings give; any texture of any size would do.
     let checker = device
         .create_texture_with_data(
             &queue,
-            &wgpu::TextureDescriptor {
-                label: Some("diffuse map"),
-                size: wgpu::Extent3d {
-                    width,
-                    height,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: lighting::TEXTURE_FORMAT,
-                usage: wgpu::TextureUsages::TEXTURE_BINDING,
-                view_formats: &[],
-            },
+            &lighting::diffuse_map_descriptor(),
             wgpu::util::TextureDataOrder::LayerMajor,
-            bytemuck::cast_slice(lighting::DIFFUSE_MAP_TEXELS),
+            lighting::DIFFUSE_MAP_TEXELS,
         )
         .create_view(&Default::default());
     let lighting_group = lighting::create_bind_group(
         &device,
         &lighting_uniforms,
-        &lighting::create_sampler(&device),
+        &device.create_sampler(&lighting::sampler_descriptor()),
         &checker,
     );
 

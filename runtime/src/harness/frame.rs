@@ -6,7 +6,7 @@
 use super::texture::Uploaded;
 use super::{
     CLEAR, DEPTH_FORMAT, Depth, Draw, Frame, Gpu, Pipeline, RuntimeError, Shaders, Size, Surface,
-    Texture, Topology, Vertex,
+    TextureSet, Topology, Vertex,
 };
 
 /// A frame's colour target, its depth buffer (when the pipeline tests
@@ -53,13 +53,13 @@ impl Gpu {
         indices: Option<&[u32]>,
         draws: &[Draw],
     ) -> Result<Frame, RuntimeError> {
-        self.textured_frame(pipeline, size, vertices, &[], indices, draws, &[])
+        self.textured_frame(pipeline, size, vertices, &[], indices, draws, None)
     }
 
-    /// [`Gpu::frame`] for a [`Gpu::textured_pipeline`]: one [`Surface`]
-    /// per vertex, and the textures, one per binding the
-    /// pipeline was built with, uploaded as [`TEXTURE_FORMAT`](super::TEXTURE_FORMAT) (one mip
-    /// level) and sampled with nearest filtering and repeat wrapping.
+    /// [`Gpu::frame`] for a [`Gpu::textured_pipeline_for`]: one [`Surface`]
+    /// per vertex, and the textures, one per texture binding the pipeline
+    /// was built with, each uploaded in its image's format with all its
+    /// levels and sampled with its sampler.
     #[expect(
         clippy::too_many_arguments,
         reason = "one frame's whole input, as `frame` takes it"
@@ -72,7 +72,7 @@ impl Gpu {
         surfaces: &[Surface],
         indices: Option<&[u32]>,
         draws: &[Draw],
-        textures: &[Texture],
+        textures: Option<&TextureSet>,
     ) -> Result<Frame, RuntimeError> {
         let uploaded = self.frame_textures(pipeline, vertices.len(), surfaces, textures)?;
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
@@ -125,7 +125,7 @@ impl Gpu {
         pipeline: &Pipeline,
         vertices: usize,
         surfaces: &[Surface],
-        textures: &[Texture],
+        textures: Option<&TextureSet>,
     ) -> Result<Option<Uploaded>, RuntimeError> {
         let reads_surfaces = pipeline.layout.buffers.iter().any(|b| b.reads_surfaces());
         if reads_surfaces && surfaces.len() != vertices {
@@ -140,20 +140,24 @@ impl Gpu {
                 "surfaces need a pipeline whose layout reads them".into(),
             ));
         }
-        match &pipeline.textures {
-            None if textures.is_empty() => Ok(None),
-            None => Err(RuntimeError::Mismatch(
+        match (&pipeline.textures, textures) {
+            (None, None) => Ok(None),
+            (None, Some(set)) if set.is_empty() => Ok(None),
+            (None, Some(_)) => Err(RuntimeError::Mismatch(
                 "textures need a textured pipeline".into(),
             )),
-            Some(bindings) => {
-                let given: Vec<u32> = textures.iter().map(|t| t.binding).collect();
-                let expected: Vec<u32> = bindings.iter().map(|&(b, _)| b).collect();
-                if given != expected {
+            (Some(_), None) => Err(RuntimeError::Mismatch(
+                "a textured pipeline needs its textures".into(),
+            )),
+            (Some(bindings), Some(set)) => {
+                let mut given: Vec<u32> = set.textures.iter().map(|t| t.binding).collect();
+                given.sort_unstable();
+                if &given != bindings {
                     return Err(RuntimeError::Mismatch(format!(
-                        "the pipeline binds textures at {expected:?}, the frame gives {given:?}"
+                        "the pipeline binds textures at {bindings:?}, the frame gives {given:?}"
                     )));
                 }
-                Ok(Some(self.upload_textures(textures)?))
+                Ok(Some(self.upload_textures(set)?))
             }
         }
     }
@@ -225,10 +229,12 @@ impl Gpu {
             }
             if let (Some(slot), Some(uploaded)) = (pipeline.layout.textures, uploaded) {
                 if slot.group == *group {
-                    entries.push((
-                        slot.binding,
-                        wgpu::BindingResource::Sampler(&uploaded.sampler),
-                    ));
+                    entries.extend(
+                        uploaded
+                            .samplers
+                            .iter()
+                            .map(|(b, sampler)| (*b, wgpu::BindingResource::Sampler(sampler))),
+                    );
                     entries.extend(
                         uploaded
                             .views
@@ -480,7 +486,7 @@ impl Gpu {
         surfaces: &[Surface],
         indices: &[u32],
         uniforms: &[u8],
-        textures: &[Texture],
+        textures: &TextureSet,
         size: Size,
     ) -> Result<Vec<[f32; 4]>, RuntimeError> {
         let pipeline =
@@ -496,7 +502,7 @@ impl Gpu {
             surfaces,
             Some(indices),
             &[draw],
-            textures,
+            Some(textures),
         )?;
         self.draw(&frame, 1)?;
         self.read(&frame)

@@ -139,8 +139,9 @@ pub struct Layout {
     /// The uniform buffers. A [`Draw`](super::Draw)'s `uniforms` are
     /// their bytes one after another, in this order.
     pub blocks: Vec<Block>,
-    /// The textures' group and the sampler's binding, for a textured
-    /// pipeline (the textures' own bindings come with them).
+    /// The textures' group and the first sampler's binding, for a textured
+    /// pipeline (the further samplers' and the textures' own bindings come
+    /// with the [`TextureSet`](super::TextureSet)).
     pub textures: Option<Slot>,
 }
 
@@ -270,7 +271,7 @@ impl Layout {
     }
 
     /// The bind groups the layout uses with these textures, in increasing order.
-    pub fn groups(&self, textures: &[super::Texture]) -> Vec<u32> {
+    pub fn groups(&self, textures: &super::TextureSet) -> Vec<u32> {
         let mut groups: Vec<u32> = self.blocks.iter().map(|b| b.slot.group).collect();
         if let Some(slot) = self.textures.filter(|_| !textures.is_empty()) {
             groups.push(slot.group);
@@ -284,7 +285,7 @@ impl Layout {
     /// 2, ... in order, as passthrough SPIR-V on wgpu's Vulkan backend
     /// needs (wgpu numbers a layout's entries densely and cannot rewrite
     /// the SPIR-V's bindings to match).
-    pub fn is_dense(&self, textures: &[super::Texture]) -> bool {
+    pub fn is_dense(&self, textures: &super::TextureSet) -> bool {
         self.groups(textures).into_iter().all(|g| {
             let mut bindings: Vec<u32> = self
                 .blocks
@@ -292,9 +293,9 @@ impl Layout {
                 .filter(|b| b.slot.group == g)
                 .map(|b| b.slot.binding)
                 .collect();
-            if let Some(slot) = self.textures.filter(|s| s.group == g) {
-                bindings.push(slot.binding);
-                bindings.extend(textures.iter().map(|t| t.binding));
+            if self.textures.is_some_and(|s| s.group == g) {
+                bindings.extend(textures.samplers.iter().map(|s| s.binding));
+                bindings.extend(textures.textures.iter().map(|t| t.binding));
             }
             bindings.sort_unstable();
             bindings.iter().enumerate().all(|(i, &b)| b == i as u32)

@@ -6,7 +6,7 @@ use std::borrow::Cow;
 
 use super::layout::{Layout, Step};
 use super::{
-    Backend, DEPTH_FORMAT, Depth, GLSL_ENTRY, Gpu, Pipeline, RuntimeError, Shaders, Texture,
+    Backend, DEPTH_FORMAT, Depth, GLSL_ENTRY, Gpu, Pipeline, RuntimeError, Shaders, TextureSet,
     Topology,
 };
 
@@ -68,56 +68,36 @@ impl Gpu {
         depth: Depth,
     ) -> Result<Pipeline, RuntimeError> {
         let layout = Layout::lightc(lightc::abi::TRANSFORMS_SIZE, false);
-        self.pipeline_for(shaders, &layout, topology, depth, &[])
+        self.pipeline_for(shaders, &layout, topology, depth, &TextureSet::none(), &[])
     }
 
     /// [`Gpu::pipeline_with`] for textured shaders: a second vertex buffer
     /// of [`Surface`](super::Surface)s (`Float32x2` at
     /// [`TEXCOORD_LOCATION`](super::TEXCOORD_LOCATION), `Float32x4` at
     /// [`TANGENT_LOCATION`](super::TANGENT_LOCATION)), and bind group
-    /// [`TEXTURES_GROUP`](super::TEXTURES_GROUP) holding a non-filtering
-    /// sampler at [`SAMPLER_BINDING`](super::SAMPLER_BINDING) and one
-    /// unfilterable-float 2D texture at each of `bindings` (in increasing
-    /// order, as the GL backend numbers its texture units by layout order).
-    pub fn textured_pipeline(
-        &self,
-        shaders: &Shaders,
-        topology: Topology,
-        depth: Depth,
-        bindings: &[u32],
-    ) -> Result<Pipeline, RuntimeError> {
-        let textures: Vec<Texture> = bindings
-            .iter()
-            .map(|&binding| Texture {
-                binding,
-                width: 1,
-                height: 1,
-                layers: 1,
-                texels: Vec::new(),
-            })
-            .collect();
-        self.textured_pipeline_for(shaders, topology, depth, &textures)
-    }
-
-    /// [`Gpu::textured_pipeline`] for `textures`' bindings, each bound as
-    /// a 2D view, or as a cube view for a texture of 6 layers.
+    /// [`TEXTURES_GROUP`](super::TEXTURES_GROUP) holding `set`'s samplers
+    /// (filtering where their state filters) and textures (2D or cube,
+    /// filterable float where their sampler filters), in increasing binding
+    /// order, as the GL backend numbers its units by layout order.
     pub fn textured_pipeline_for(
         &self,
         shaders: &Shaders,
         topology: Topology,
         depth: Depth,
-        textures: &[Texture],
+        set: &TextureSet,
     ) -> Result<Pipeline, RuntimeError> {
         let layout = Layout::lightc(lightc::abi::TRANSFORMS_SIZE, true);
-        self.pipeline_for(shaders, &layout, topology, depth, textures)
+        self.pipeline_for(shaders, &layout, topology, depth, set, &[])
     }
 
     /// The pipeline for a shader pair read through `layout`: its vertex
     /// buffers, one dynamic-offset uniform buffer per block, and, when
-    /// the layout has a textures' group, a non-filtering sampler and one
-    /// unfilterable-float texture per element of `textures` (2D, or cube
-    /// for 6 layers), at the textures' bindings. Culling is off, front
-    /// faces counter-clockwise, the target `Rgba32Float`.
+    /// the layout has a textures' group, `textures`' samplers and textures
+    /// at their bindings in it; with values for the WGSL module's
+    /// `override` constants (wgpu's `PipelineCompilationOptions::constants`,
+    /// given to both stages): the ubershader's switches in their override
+    /// form (`lightc::uber`). Culling is off, front faces
+    /// counter-clockwise, the target `Rgba32Float`.
     ///
     /// SPIR-V runs only where every group's bindings are dense
     /// ([`Layout::is_dense`]): wgpu's Vulkan backend numbers a layout's
@@ -128,18 +108,32 @@ impl Gpu {
         layout: &Layout,
         topology: Topology,
         depth: Depth,
-        textures: &[Texture],
+        textures: &TextureSet,
+        constants: &[(String, f64)],
     ) -> Result<Pipeline, RuntimeError> {
-        let textured = layout.textures.is_some();
-        if !textured && !textures.is_empty() {
-            return Err(RuntimeError::Mismatch(
-                "textures need a layout with a textures' group".into(),
-            ));
-        }
-        let bindings: Vec<u32> = textures.iter().map(|t| t.binding).collect();
-        if let Some(sampler) = layout.textures {
-            check_bindings(&bindings, sampler.binding)?;
-        }
+        let entries = match layout.textures {
+            None if textures.is_empty() => None,
+            None => {
+                return Err(RuntimeError::Mismatch(
+                    "textures need a layout with a textures' group".into(),
+                ));
+            }
+            Some(_) if textures.is_empty() => {
+                return Err(RuntimeError::Mismatch(
+                    "a layout with a textures' group needs its textures".into(),
+                ));
+            }
+            Some(slot) => {
+                if !textures.samplers.iter().any(|s| s.binding == slot.binding) {
+                    return Err(RuntimeError::Mismatch(format!(
+                        "the layout's first sampler is at binding {}, which the textures \
+                         leave without a sampler",
+                        slot.binding
+                    )));
+                }
+                Some(texture_entries(textures)?)
+            }
+        };
         if matches!(shaders, Shaders::SpirV(_)) && !layout.is_dense(textures) {
             return Err(RuntimeError::Mismatch(
                 "passthrough SPIR-V needs each bind group's bindings dense from 0: wgpu's \
@@ -148,13 +142,14 @@ impl Gpu {
                     .into(),
             ));
         }
+        let constants: Vec<(&str, f64)> = constants.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+        let compilation_options = || wgpu::PipelineCompilationOptions {
+            constants: &constants,
+            ..Default::default()
+        };
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let stages = self.shader_modules(shaders, layout)?;
-        let cubes: Vec<(u32, bool)> = textures
-            .iter()
-            .map(|t| (t.binding, t.layers == 6))
-            .collect();
-        let groups = self.group_layouts(layout, textured.then_some(&cubes[..]));
+        let groups = self.group_layouts(layout, entries.as_deref());
         let group_refs: Vec<Option<&wgpu::BindGroupLayout>> = {
             let count = groups.last().map_or(0, |(g, _)| *g as usize + 1);
             (0..count)
@@ -216,7 +211,7 @@ impl Gpu {
                 vertex: wgpu::VertexState {
                     module: &stages.vertex.0,
                     entry_point: Some(&stages.vertex.1),
-                    compilation_options: Default::default(),
+                    compilation_options: compilation_options(),
                     buffers: &buffers,
                 },
                 primitive: primitive_state(topology),
@@ -225,7 +220,7 @@ impl Gpu {
                 fragment: Some(wgpu::FragmentState {
                     module: &stages.fragment.0,
                     entry_point: Some(&stages.fragment.1),
-                    compilation_options: Default::default(),
+                    compilation_options: compilation_options(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format: wgpu::TextureFormat::Rgba32Float,
                         blend: None,
@@ -236,13 +231,20 @@ impl Gpu {
                 cache: None,
             });
         self.check("creating the pipeline", pollster::block_on(scope.pop()))?;
+        let texture_bindings = entries.map(|entries| {
+            entries
+                .iter()
+                .filter(|e| matches!(e, Entry::Texture { .. }))
+                .map(Entry::binding)
+                .collect()
+        });
         Ok(Pipeline {
             pipeline,
             topology,
             depth,
             layout: layout.clone(),
             groups,
-            textures: textured.then_some(cubes),
+            textures: texture_bindings,
         })
     }
 
@@ -305,13 +307,13 @@ impl Gpu {
     }
 
     /// Each group's bind group layout, in group order: its uniform
-    /// buffers (dynamic offsets) and, in the textures' group, the
-    /// non-filtering sampler and each texture (2D or cube), all entries in
-    /// binding order (the order wgpu's GL backend numbers units in).
+    /// buffers (dynamic offsets) and, in the textures' group, the samplers
+    /// and the textures (`textures`), all entries in binding order (the
+    /// order wgpu's GL backend numbers units in).
     fn group_layouts(
         &self,
         layout: &Layout,
-        textures: Option<&[(u32, bool)]>,
+        textures: Option<&[Entry]>,
     ) -> Vec<(u32, wgpu::BindGroupLayout)> {
         let mut groups: Vec<u32> = layout.blocks.iter().map(|b| b.slot.group).collect();
         if let (Some(slot), Some(_)) = (layout.textures, textures) {
@@ -341,30 +343,7 @@ impl Gpu {
                     .collect();
                 if let (Some(slot), Some(textures)) = (layout.textures, textures) {
                     if slot.group == group {
-                        entries.push(wgpu::BindGroupLayoutEntry {
-                            binding: slot.binding,
-                            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::NonFiltering),
-                            count: None,
-                        });
-                        entries.extend(textures.iter().map(|&(binding, cube)| {
-                            wgpu::BindGroupLayoutEntry {
-                                binding,
-                                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                                ty: wgpu::BindingType::Texture {
-                                    sample_type: wgpu::TextureSampleType::Float {
-                                        filterable: false,
-                                    },
-                                    view_dimension: if cube {
-                                        wgpu::TextureViewDimension::Cube
-                                    } else {
-                                        wgpu::TextureViewDimension::D2
-                                    },
-                                    multisampled: false,
-                                },
-                                count: None,
-                            }
-                        }));
+                        entries.extend(textures.iter().map(texture_layout_entry));
                     }
                 }
                 entries.sort_by_key(|e| e.binding);
@@ -381,14 +360,53 @@ impl Gpu {
     }
 }
 
-/// Texture bindings must increase and leave the sampler's free.
-fn check_bindings(bindings: &[u32], sampler: u32) -> Result<(), RuntimeError> {
-    if bindings.windows(2).any(|w| w[0] >= w[1]) || bindings.contains(&sampler) {
-        return Err(RuntimeError::Mismatch(format!(
-            "texture bindings must increase and leave {sampler} to the sampler"
-        )));
+/// The layout entry of one entry of the textures' group.
+fn texture_layout_entry(e: &Entry) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding: e.binding(),
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty: match *e {
+            Entry::Sampler { filtering, .. } => wgpu::BindingType::Sampler(if filtering {
+                wgpu::SamplerBindingType::Filtering
+            } else {
+                wgpu::SamplerBindingType::NonFiltering
+            }),
+            Entry::Texture {
+                cube, filterable, ..
+            } => wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Float { filterable },
+                view_dimension: if cube {
+                    wgpu::TextureViewDimension::Cube
+                } else {
+                    wgpu::TextureViewDimension::D2
+                },
+                multisampled: false,
+            },
+        },
+        count: None,
     }
-    Ok(())
+}
+
+/// One entry of the textures' group.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Entry {
+    Sampler {
+        binding: u32,
+        filtering: bool,
+    },
+    Texture {
+        binding: u32,
+        cube: bool,
+        filterable: bool,
+    },
+}
+
+impl Entry {
+    fn binding(&self) -> u32 {
+        match *self {
+            Entry::Sampler { binding, .. } | Entry::Texture { binding, .. } => binding,
+        }
+    }
 }
 
 /// wgpu's name for a vertex format.
@@ -431,4 +449,37 @@ fn depth_stencil_state(depth: Depth) -> Option<wgpu::DepthStencilState> {
             bias: wgpu::DepthBiasState::default(),
         }),
     }
+}
+
+/// The textures' group for `set`: its samplers (filtering where their state
+/// filters) and textures (filterable where their sampler filters), in
+/// binding order; two entries at one binding are refused.
+fn texture_entries(set: &TextureSet) -> Result<Vec<Entry>, RuntimeError> {
+    let mut entries: Vec<Entry> = set
+        .samplers
+        .iter()
+        .map(|s| Entry::Sampler {
+            binding: s.binding,
+            filtering: s.sampler.filters(),
+        })
+        .collect();
+    for t in &set.textures {
+        let filtering = set
+            .samplers
+            .iter()
+            .find(|s| s.binding == t.sampler_binding)
+            .is_some_and(|s| s.sampler.filters());
+        entries.push(Entry::Texture {
+            binding: t.binding,
+            cube: t.cube,
+            filterable: filtering,
+        });
+    }
+    entries.sort_by_key(Entry::binding);
+    if entries.windows(2).any(|w| w[0].binding() == w[1].binding()) {
+        return Err(RuntimeError::Mismatch(format!(
+            "two entries of the textures' group share a binding: {entries:?}"
+        )));
+    }
+    Ok(entries)
 }

@@ -30,8 +30,11 @@
 //! With it, two-sided scenes show their front material, as they should.
 //!
 //! **Colour.** The shaders' outputs are clamped to [0, 1] and rounded to
-//! 8 bits as they are, with no sRGB encoding: GL's fixed-function colours
-//! go to a linear framebuffer, and that is how GL would have shown them.
+//! 8 bits as they are, with no sRGB encoding of the preview's own: GL's
+//! fixed-function colours go to a linear framebuffer, and that is how GL
+//! would have shown them (a spec with `output: Srgb` encodes in its
+//! shader, as for any UNORM framebuffer shown as sRGB). Texture maps are
+//! the spec's default texels, with their mip chains, sampled as declared.
 //! Alpha is dropped (the images are opaque RGB); pixels no fragment
 //! reached get [`BACKGROUND`].
 //!
@@ -261,13 +264,14 @@ pub fn render(
     };
     // The scene's own ABI: its locations, formats, bindings and names.
     let layout = crate::Layout::of(compiled.interface())?;
-    let textures = super::runtime_textures(compiled.program());
+    let textures = super::runtime_textures(compiled);
     let pipeline = gpu.pipeline_for(
         &shaders,
         &layout,
         crate::Topology::Triangles,
         crate::Depth::Test,
         &textures,
+        &[],
     )?;
     let surfaces = if layout.buffers.iter().any(|b| b.reads_surfaces()) {
         &mesh.surfaces[..]
@@ -285,7 +289,7 @@ pub fn render(
         surfaces,
         Some(&mesh.indices),
         &[draw],
-        &textures,
+        (!textures.is_empty()).then_some(&textures),
     )?;
     gpu.draw(&frame, 1)?;
     let pixels = gpu.read(&frame)?;

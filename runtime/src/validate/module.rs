@@ -421,7 +421,16 @@ pub fn validate_module_source(
         }
         bytes
     };
-    plan.draw_and_check(compiled, gpu, &shaders, &user.layout, &pack, &mut report)?;
+    let textures = crate::TextureSet::of_program(compiled.program(), plan.textures.clone());
+    plan.draw_and_check(
+        gpu,
+        &shaders,
+        &user.layout,
+        &pack,
+        &textures,
+        &[],
+        &mut report,
+    )?;
     report.adapter = gpu.adapter_name();
     report.skipped_triangles = plan.skipped_triangles;
     Ok(report)

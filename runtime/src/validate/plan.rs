@@ -1,13 +1,23 @@
 //! The [`Plan`]: where each sample is drawn (points on their own pixels,
 //! triangles with their vertices on pixel corners) and what each checked
 //! pixel is expected to hold: the interpreter's value and its bound.
+//!
+//! A program that samples textures is evaluated, at each pixel of a
+//! triangle, with the 2 × 2 quad of fragments the pixel is shaded in (the
+//! helpers outside the triangle extrapolated from the same plane): their
+//! differences are a sample's derivatives, which choose its level of
+//! detail. Its triangles' texture coordinates are laid out with known
+//! gradients ([`texcoord_gradient`]), from magnified to minified past the
+//! last level, so every level and every blend between two is drawn.
 
-use super::raster::{covered_pixels, interpolate, on_corner, pixel_ndc, triangle_corners};
+use super::raster::{
+    barycentrics_at, covered_pixels, interpolate, on_corner, pixel_ndc, triangle_corners,
+};
 use super::samples::surfaces;
 use super::{runtime_surface, vertex};
 use crate::{Size, Topology, Vertex};
-use lightc::interp::bounds::{self, Bound, ColorBound};
-use lightc::interp::{self, Env, Uniforms, Value};
+use lightc::interp::bounds::{self, Bound, ColorBound, Limits};
+use lightc::interp::{self, Env, Textures, Uniforms, Value};
 use lightc::ir::{Expr, Handle};
 use lightc::{Compiled, Sample, Surface};
 
@@ -53,8 +63,10 @@ pub(super) struct Expected {
 }
 
 /// One render: its draws and target, and the pixels it is checked at.
+/// The fields are the plan's; a consumer's runner reads them through the
+/// accessors.
 #[derive(Clone, Debug)]
-pub(super) struct Render {
+pub struct Render {
     pub(super) topology: Topology,
     pub(super) size: Size,
     pub(super) vertices: Vec<Vertex>,
@@ -63,7 +75,40 @@ pub(super) struct Render {
     /// Each draw's uniform values and vertices; `run` packs the values
     /// into the blocks of the shaders it draws with.
     pub(super) draws: Vec<(Uniforms<f64>, std::ops::Range<u32>)>,
+    /// The same draws packed as the compiled whole shaders read them
+    /// (`Compiled::draw_bytes`, under the scene's ABI), for the consumers;
+    /// empty for the module form, whose user shader packs its own.
+    pub(super) packed: Vec<crate::Draw>,
     pub(super) expected: Vec<Expected>,
+}
+
+impl Render {
+    /// Points or triangles.
+    pub fn topology(&self) -> Topology {
+        self.topology
+    }
+
+    /// The target's size.
+    pub fn size(&self) -> Size {
+        self.size
+    }
+
+    /// The vertices, position and normal.
+    pub fn vertices(&self) -> &[Vertex] {
+        &self.vertices
+    }
+
+    /// One texture coordinate and tangent per vertex (textured programs
+    /// only; empty otherwise).
+    pub fn surfaces(&self) -> &[crate::Surface] {
+        &self.surfaces
+    }
+
+    /// The draws, in order: each one's uniform bytes (as the compiled
+    /// whole shaders read them) and vertex range.
+    pub fn draws(&self) -> &[crate::Draw] {
+        &self.packed
+    }
 }
 
 /// Everything needed to check one compiled scene on any target: the
@@ -75,6 +120,10 @@ pub struct Plan {
     pub(super) surfaces: Vec<Surface>,
     pub(super) uniforms: Vec<Uniforms<f64>>,
     pub(super) renders: Vec<Render>,
+    /// The textures the expectations were computed with, which a run binds.
+    pub(super) textures: Textures,
+    /// The sampler precision the bounds allow (`PlanOptions::limits`).
+    pub(super) limits: Limits,
     /// Triangles dropped because their vertices could not be placed on
     /// pixel corners within the snapping margin.
     pub skipped_triangles: usize,
@@ -107,13 +156,22 @@ pub struct PlanOptions {
     pub points: bool,
     /// Draw this many triangles per uniform set (of consecutive samples).
     pub triangles: usize,
+    /// The sampler precision texture samples are held to: the adapter's
+    /// (`Gpu::texture_limits`) where the plan runs on one adapter.
+    pub limits: Limits,
 }
 
 impl Default for PlanOptions {
+    /// Points, 16 triangles per uniform set, and the precision any
+    /// conforming Vulkan or GL adapter may have.
     fn default() -> Self {
         PlanOptions {
             points: true,
             triangles: 16,
+            limits: Limits {
+                srgb_after_filter: true,
+                ..Limits::VULKAN_MINIMUM
+            },
         }
     }
 }
@@ -122,6 +180,20 @@ impl Default for PlanOptions {
 /// order: each one's interpreter value and bound.
 type Varyings = Vec<(Value<f32>, Bound)>;
 
+/// One lane of a quad: its varyings' interpreter values and bounds.
+type QuadLane = (Vec<(Handle, Value<f32>)>, Vec<(Handle, Bound)>);
+
+/// Whether the program samples a texture (its values depend on derivatives).
+fn samples_textures(compiled: &Compiled) -> bool {
+    let program = compiled.program();
+    let live = program.live();
+    program
+        .nodes
+        .iter()
+        .zip(live)
+        .any(|(node, live)| live && matches!(node.expr, Expr::Sample { .. }))
+}
+
 /// One placed triangle: its samples, their pixel corners, its facing and
 /// the uniforms of its draw, as the shaders see them.
 struct Triangle {
@@ -129,6 +201,8 @@ struct Triangle {
     corners: [(i64, i64); 3],
     front: bool,
     uniforms: Uniforms<f32>,
+    /// Each vertex's texture coordinate and tangent.
+    surfaces: [Surface; 3],
 }
 
 fn f32_env(
@@ -136,6 +210,7 @@ fn f32_env(
     surface: &Surface,
     front_facing: bool,
     uniforms: &Uniforms<f32>,
+    textures: &Textures,
 ) -> Env<f32> {
     Env {
         position: sample.position.map(|x| x as f32),
@@ -144,7 +219,30 @@ fn f32_env(
         tangent: surface.tangent.map(|x| x as f32),
         front_facing,
         uniforms: uniforms.clone(),
+        textures: textures.clone(),
     }
+}
+
+/// The gradient `∂(u, v)/∂(x, y)` (columns `∂/∂x`, `∂/∂y`) of triangle
+/// `t` of `count`, for textures of at most `size` texels a side: a
+/// rotation and a stretch, scaled so that the level of detail runs from
+/// −1.5 (magnified) to 1.5 past the last level across the triangles.
+pub fn texcoord_gradient(t: usize, count: usize, size: u32) -> [[f64; 2]; 2] {
+    let levels = f64::from(size.max(1)).log2();
+    let f = if count > 1 {
+        t as f64 / (count - 1) as f64
+    } else {
+        0.5
+    };
+    let lambda = -1.5 + f * (levels + 3.0);
+    let scale = lambda.exp2() / f64::from(size.max(1));
+    let angle = 0.4 + 1.3 * t as f64;
+    let stretch = [1.0, 0.75, 0.5][t % 3];
+    let (s, c) = angle.sin_cos();
+    [
+        [scale * c, scale * s],
+        [-scale * s * stretch, scale * c * stretch],
+    ]
 }
 
 /// The colour and interpreter value the program gives `env`, with varyings.
@@ -153,11 +251,12 @@ fn expect(
     env: &Env<f32>,
     interp_varyings: &[(Handle, Value<f32>)],
     bound_varyings: &[(Handle, Bound)],
+    limits: &Limits,
 ) -> ([f32; 4], ColorBound) {
     let program = compiled.program();
     let values = interp::eval_all(program, env, interp_varyings);
     let value = values[program.color.index()].as_vec4();
-    (value, bounds::color(program, env, bound_varyings))
+    (value, bounds::color(program, env, bound_varyings, limits))
 }
 
 /// The samples as the vertex buffer holds them: each attribute the
@@ -188,23 +287,28 @@ fn quantized_samples(compiled: &Compiled, samples: &[Sample]) -> Vec<Sample> {
 
 /// The surfaces as the vertex buffer holds them (see [`quantized_samples`]).
 fn quantized_surfaces(compiled: &Compiled, surfaces: Vec<Surface>) -> Vec<Surface> {
-    let texcoord = is_half(compiled, lightc::abi::AttributeKind::TexCoord);
-    let tangent = is_half(compiled, lightc::abi::AttributeKind::Tangent);
     surfaces
         .into_iter()
-        .map(|s| Surface {
-            texcoord: if texcoord {
-                s.texcoord.map(to_half)
-            } else {
-                s.texcoord
-            },
-            tangent: if tangent {
-                s.tangent.map(to_half)
-            } else {
-                s.tangent
-            },
-        })
+        .map(|s| quantized_surface(compiled, s))
         .collect()
+}
+
+/// One surface as the vertex buffer holds it.
+fn quantized_surface(compiled: &Compiled, s: Surface) -> Surface {
+    let texcoord = is_half(compiled, lightc::abi::AttributeKind::TexCoord);
+    let tangent = is_half(compiled, lightc::abi::AttributeKind::Tangent);
+    Surface {
+        texcoord: if texcoord {
+            s.texcoord.map(to_half)
+        } else {
+            s.texcoord
+        },
+        tangent: if tangent {
+            s.tangent.map(to_half)
+        } else {
+            s.tangent
+        },
+    }
 }
 
 fn is_half(compiled: &Compiled, kind: lightc::abi::AttributeKind) -> bool {
@@ -215,6 +319,21 @@ fn is_half(compiled: &Compiled, kind: lightc::abi::AttributeKind) -> bool {
         .any(|&(k, a)| k == kind && a.format.is_half())
 }
 
+/// A draw packed for the whole shaders (none for the module form).
+fn pack(
+    compiled: &Compiled,
+    packed: &mut Vec<crate::Draw>,
+    uniforms: &Uniforms<f64>,
+    range: std::ops::Range<u32>,
+) {
+    if compiled.interface().module.is_none() {
+        packed.push(crate::Draw {
+            uniforms: compiled.draw_bytes(uniforms),
+            range,
+        });
+    }
+}
+
 /// `x` through `f32` to the nearest `f16`, as the harness writes it.
 fn to_half(x: f64) -> f64 {
     f64::from(half::f16::from_f32(x as f32).to_f32())
@@ -222,10 +341,24 @@ fn to_half(x: f64) -> f64 {
 
 impl Plan {
     /// Plans the checks of `samples` under each uniform set: the points,
-    /// then triangles of consecutive samples. Samples whose attributes the
-    /// shaders read in an `f16` format are rounded to `f16` first.
+    /// then triangles of consecutive samples, with the spec's texels bound.
+    /// Samples whose attributes the shaders read in an `f16` format are
+    /// rounded to `f16` first.
     pub fn new(
         compiled: &Compiled,
+        samples: &[Sample],
+        uniforms: &[Uniforms<f64>],
+        options: PlanOptions,
+    ) -> Plan {
+        Plan::with_textures(compiled, compiled.textures(), samples, uniforms, options)
+    }
+
+    /// [`Plan::new`] with other textures bound (in the program's texture
+    /// order, of any size and contents): what an application binds at
+    /// run time, which the same shaders sample.
+    pub fn with_textures(
+        compiled: &Compiled,
+        textures: &Textures,
         samples: &[Sample],
         uniforms: &[Uniforms<f64>],
         options: PlanOptions,
@@ -236,6 +369,8 @@ impl Plan {
             samples,
             uniforms: uniforms.to_vec(),
             renders: Vec::new(),
+            textures: textures.clone(),
+            limits: options.limits,
             skipped_triangles: 0,
         };
         for (u, uniforms) in uniforms.iter().enumerate() {
@@ -260,6 +395,7 @@ impl Plan {
             vertices: Vec::new(),
             surfaces: Vec::new(),
             draws: Vec::new(),
+            packed: Vec::new(),
             expected: Vec::new(),
         };
         let textured = !compiled.program().textures.is_empty();
@@ -270,13 +406,21 @@ impl Plan {
             let mut draw_uniforms = uniforms.clone();
             draw_uniforms.projection = [[0.0; 4], [0.0; 4], [0.0; 4], [cx, cy, 0.5, 1.0]];
             let f32_uniforms = draw_uniforms.to::<f32>();
-            let env = f32_env(sample, &self.surfaces[i], true, &f32_uniforms);
-            let (interp, bound) = expect(compiled, &env, &[], &[]);
+            let env = f32_env(
+                sample,
+                &self.surfaces[i],
+                true,
+                &f32_uniforms,
+                &self.textures,
+            );
+            let (interp, bound) = expect(compiled, &env, &[], &[], &self.limits);
             render.vertices.push(vertex(sample));
             if textured {
                 render.surfaces.push(runtime_surface(&self.surfaces[i]));
             }
-            render.draws.push((draw_uniforms, i as u32..i as u32 + 1));
+            let range = i as u32..i as u32 + 1;
+            pack(compiled, &mut render.packed, &draw_uniforms, range.clone());
+            render.draws.push((draw_uniforms, range));
             render.expected.push(Expected {
                 probe: Probe::Point { sample: i },
                 uniforms: u,
@@ -308,6 +452,7 @@ impl Plan {
             vertices: Vec::new(),
             surfaces: Vec::new(),
             draws: Vec::new(),
+            packed: Vec::new(),
             expected: Vec::new(),
         };
         let textured = !program.textures.is_empty();
@@ -330,6 +475,7 @@ impl Plan {
                 corners,
                 front,
                 uniforms: draw_uniforms.to::<f32>(),
+                surfaces: self.triangle_surfaces(compiled, vertices, corners, t, count),
             };
             let Some(at_vertex) = self.at_vertices(compiled, &varyings, &triangle, size) else {
                 self.skipped_triangles += 1;
@@ -342,8 +488,14 @@ impl Plan {
             if textured {
                 render
                     .surfaces
-                    .extend(vertices.iter().map(|&s| runtime_surface(&self.surfaces[s])));
+                    .extend(triangle.surfaces.iter().map(runtime_surface));
             }
+            pack(
+                compiled,
+                &mut render.packed,
+                &draw_uniforms,
+                first..first + 3,
+            );
             render.draws.push((draw_uniforms, first..first + 3));
             let fragments = self.fragments(compiled, &varyings, &at_vertex, &triangle, u, size);
             render.expected.extend(fragments);
@@ -367,12 +519,13 @@ impl Plan {
         for (k, &s) in triangle.vertices.iter().enumerate() {
             let env = f32_env(
                 &self.samples[s],
-                &self.surfaces[s],
+                &triangle.surfaces[k],
                 triangle.front,
                 &triangle.uniforms,
+                &self.textures,
             );
             let values = interp::eval_all(program, &env, &[]);
-            let bounds = bounds::eval_all(program, &env, &[], &[]).values;
+            let bounds = bounds::eval_all(program, &env, &[], &[], &self.limits).values;
             placed &= on_corner(&bounds[program.position.index()], triangle.corners[k], size);
             let of = |h: Handle| match program.node(h).expr {
                 Expr::Varying(inner) => (values[inner.index()], bounds[inner.index()]),
@@ -383,9 +536,49 @@ impl Plan {
         placed.then_some(at_vertex)
     }
 
+    /// The surfaces at a triangle's vertices: each sample's own, or for
+    /// a program that samples textures, texture coordinates on a plane
+    /// whose gradient is [`texcoord_gradient`] (centred on the first
+    /// sample's coordinate), so the levels of detail are known.
+    fn triangle_surfaces(
+        &self,
+        compiled: &Compiled,
+        vertices: [usize; 3],
+        corners: [(i64, i64); 3],
+        t: usize,
+        count: usize,
+    ) -> [Surface; 3] {
+        let mut surfaces = vertices.map(|s| self.surfaces[s]);
+        if !samples_textures(compiled) {
+            return surfaces;
+        }
+        let size = self
+            .textures
+            .iter()
+            .map(|image| image.size()[0].max(image.size()[1]))
+            .max()
+            .unwrap_or(1);
+        let [dx, dy] = texcoord_gradient(t, count, size);
+        let origin = self.surfaces[vertices[0]].texcoord;
+        for (k, surface) in surfaces.iter_mut().enumerate() {
+            let (x, y) = (
+                (corners[k].0 - corners[0].0) as f64,
+                (corners[k].1 - corners[0].1) as f64,
+            );
+            surface.texcoord = [
+                origin[0] + x * dx[0] + y * dy[0],
+                origin[1] + x * dx[1] + y * dy[1],
+            ];
+            // As the vertex buffer holds it, in an `f16` format.
+            *surface = quantized_surface(compiled, *surface);
+        }
+        surfaces
+    }
+
     /// The expectation at every pixel the triangle covers: the varyings
     /// interpolated from `at_vertex` at the pixel centre, the rest of the
-    /// inputs the first vertex's.
+    /// inputs the first vertex's. A program that samples textures is
+    /// evaluated on the pixel's 2 × 2 quad ([`Plan::quad_expectation`]).
     fn fragments(
         &self,
         compiled: &Compiled,
@@ -401,8 +594,16 @@ impl Plan {
             front,
             ..
         } = *triangle;
-        let mut expected = Vec::new();
-        for (pixel, barycentrics, on_edge) in covered_pixels(corners) {
+        let first = vertices[0];
+        let env = f32_env(
+            &self.samples[first],
+            &triangle.surfaces[0],
+            front,
+            &triangle.uniforms,
+            &self.textures,
+        );
+        let quads = samples_textures(compiled);
+        let at = |barycentrics: [f64; 3]| {
             let mut interp_varyings = Vec::new();
             let mut bound_varyings = Vec::new();
             for (j, &h) in varyings.iter().enumerate() {
@@ -412,14 +613,28 @@ impl Plan {
                 interp_varyings.push((h, value));
                 bound_varyings.push((h, bound));
             }
-            let first = vertices[0];
-            let env = f32_env(
-                &self.samples[first],
-                &self.surfaces[first],
-                front,
-                &triangle.uniforms,
-            );
-            let (interp, bound) = expect(compiled, &env, &interp_varyings, &bound_varyings);
+            (interp_varyings, bound_varyings)
+        };
+        let mut expected = Vec::new();
+        for (pixel, barycentrics, on_edge) in covered_pixels(corners) {
+            let (interp, bound) = if quads {
+                let (x, y) = (i64::from(pixel.0), i64::from(pixel.1));
+                let lanes: [_; 4] = std::array::from_fn(|k| {
+                    let lane = ((x & !1) + (k as i64 & 1), (y & !1) + (k as i64 >> 1));
+                    at(barycentrics_at(corners, lane))
+                });
+                let lane = ((x & 1) + 2 * (y & 1)) as usize;
+                self.quad_expectation(compiled, &env, &lanes, lane)
+            } else {
+                let (interp_varyings, bound_varyings) = at(barycentrics);
+                expect(
+                    compiled,
+                    &env,
+                    &interp_varyings,
+                    &bound_varyings,
+                    &self.limits,
+                )
+            };
             expected.push(Expected {
                 probe: Probe::Fragment {
                     vertices,
@@ -435,6 +650,27 @@ impl Plan {
             });
         }
         expected
+    }
+
+    /// The interpreter's value and the bound at lane `lane` of a quad
+    /// whose lanes have the varyings `lanes` (values and bounds).
+    fn quad_expectation(
+        &self,
+        compiled: &Compiled,
+        env: &Env<f32>,
+        lanes: &[QuadLane; 4],
+        lane: usize,
+    ) -> ([f32; 4], ColorBound) {
+        let program = compiled.program();
+        let envs: [Env<f32>; 4] = std::array::from_fn(|_| env.clone());
+        let interp_varyings: [Vec<(Handle, Value<f32>)>; 4] =
+            std::array::from_fn(|k| lanes[k].0.clone());
+        let values = interp::eval_quad(program, &envs, &interp_varyings);
+        let value = values[lane][program.color.index()].as_vec4();
+        let bound_lanes: [bounds::Lane<'_>; 4] =
+            std::array::from_fn(|k| (env, lanes[k].1.as_slice()));
+        let bound = bounds::color_quad(program, &bound_lanes, lane, &self.limits);
+        (value, bound)
     }
 
     /// A projection taking the three samples' eye positions to the window
@@ -519,6 +755,11 @@ impl Plan {
         agreement
     }
 
+    /// The renders, in drawing order.
+    pub fn renders(&self) -> &[Render] {
+        &self.renders
+    }
+
     /// How many pixels the plan checks (points and fragments).
     pub fn len(&self) -> usize {
         self.renders.iter().map(|r| r.expected.len()).sum()
@@ -537,5 +778,15 @@ impl Plan {
     /// The uniform sets.
     pub fn uniforms(&self) -> &[Uniforms<f64>] {
         &self.uniforms
+    }
+
+    /// The textures the plan expects bound.
+    pub fn textures(&self) -> &Textures {
+        &self.textures
+    }
+
+    /// The sampler precision the plan's bounds allow.
+    pub fn limits(&self) -> &Limits {
+        &self.limits
     }
 }

@@ -67,6 +67,14 @@ pub struct Report {
     pub stray: Vec<(u32, u32, [f32; 4])>,
     /// Triangles the plan could not place.
     pub skipped_triangles: usize,
+    /// Of the pixels checked, those of back-facing triangles (lit with the
+    /// back material in two-sided scenes).
+    pub back_faces: usize,
+    /// Back-face pixels that a pass with back-face culling left undrawn,
+    /// as it must (the consumers' culling check).
+    pub culled: usize,
+    /// Back-face pixels that a pass with back-face culling drew anyway.
+    pub not_culled: Vec<String>,
     /// The largest |gpu − interp| over every component of the pixels
     /// without ambiguous comparisons.
     pub max_abs: f64,
@@ -74,6 +82,15 @@ pub struct Report {
     pub max_ulps: f64,
     /// The largest |gpu − interp| over the ambiguous and loose pixels.
     pub ambiguous_max_abs: f64,
+    /// The largest |gpu − interp| and error in ULPs over every pixel,
+    /// ambiguous and loose ones included (a filtered texture's bound is
+    /// wider than `LOOSE` by design: its figures are these).
+    pub overall_max_abs: f64,
+    /// The largest error in ULPs over every pixel.
+    pub overall_max_ulps: f64,
+    /// The largest half-width of a bound about its interpreter value over
+    /// every pixel.
+    pub overall_max_bound: f64,
     /// The largest half-width of a bound about its interpreter value, over
     /// the pixels without ambiguous comparisons: how tight the check was.
     pub max_bound: f64,
@@ -120,9 +137,15 @@ impl Report {
             missing: Vec::new(),
             stray: Vec::new(),
             skipped_triangles: 0,
+            back_faces: 0,
+            culled: 0,
+            not_culled: Vec::new(),
             max_abs: 0.0,
             max_ulps: 0.0,
             ambiguous_max_abs: 0.0,
+            overall_max_abs: 0.0,
+            overall_max_ulps: 0.0,
+            overall_max_bound: 0.0,
             max_bound: 0.0,
             point_values: Vec::new(),
             values: Vec::new(),
@@ -137,6 +160,7 @@ impl Report {
         self.failed == 0
             && self.missing.is_empty()
             && self.stray.is_empty()
+            && self.not_culled.is_empty()
             && self.model_errors == 0
             && self.samples > 0
     }
@@ -178,6 +202,9 @@ impl Report {
                 (g - i).abs()
             };
             let ulps = error / ulp(i.abs().max(ULP_FLOOR));
+            self.overall_max_abs = self.overall_max_abs.max(error);
+            self.overall_max_ulps = self.overall_max_ulps.max(ulps);
+            self.overall_max_bound = self.overall_max_bound.max(nearest[c].radius_about(i));
             if bound.ambiguous > 0 || loose {
                 self.ambiguous_max_abs = self.ambiguous_max_abs.max(error);
             } else {
@@ -229,15 +256,16 @@ impl Report {
         self.worst.insert(at.unwrap_or(self.worst.len()), f);
     }
 
-    /// The one-line summary: `wgsl  PerVertex  samples 1234  max abs 1.2e-7  max ulp 3  ok`.
+    /// The one-line summary: `wgsl    PerVertex   samples  1234 (…)  max abs 1.2e-7  max ulp 3  …  ok`.
     pub fn summary(&self) -> String {
         let mut line = format!(
-            "{:<5} {:<11} samples {:>5} ({} points, {} fragments)  max abs {:.2e}  max ulp {:.0}  ambiguous {} loose {} (max abs {:.2e})  {}",
+            "{:<7} {:<11} samples {:>5} ({} points, {} fragments, {} back-facing)  max abs {:.2e}  max ulp {:.0}  ambiguous {} loose {} (max abs {:.2e})  {}",
             self.label,
             format!("{:?}", self.shading),
             self.samples,
             self.points,
             self.samples - self.points,
+            self.back_faces,
             self.max_abs,
             self.max_ulps,
             self.ambiguous,
@@ -253,6 +281,16 @@ impl Report {
         }
         if !self.stray.is_empty() {
             let _ = write!(line, "  ({} drawn off their pixel)", self.stray.len());
+        }
+        if self.culled > 0 {
+            let _ = write!(line, "  culled {}", self.culled);
+        }
+        if !self.not_culled.is_empty() {
+            let _ = write!(
+                line,
+                "  ({} back-face pixels drawn with culling on)",
+                self.not_culled.len()
+            );
         }
         if self.model_errors > 0 {
             let _ = write!(
@@ -276,6 +314,9 @@ impl Report {
             }
             for (x, y, rgba) in self.stray.iter().take(5) {
                 let _ = writeln!(out, "  drawn at unexpected pixel ({x}, {y}): {rgba:?}");
+            }
+            for m in self.not_culled.iter().take(5) {
+                let _ = writeln!(out, "  drawn though culled: {m}");
             }
         }
         out

@@ -200,21 +200,30 @@ impl Checker<'_> {
                 Allowed::Binding,
             )?;
         }
-        let maps = scene.textures.count();
-        if maps > 0 && abi.textures.first + maps - 1 > abi::MAX_BINDING {
+        // The maps from first_binding, and each further sampler after them
+        // (`abi::texture_layout`): the last of them must be in range too.
+        let layout = crate::lighting::scene_texture_layout(scene);
+        let last = layout
+            .textures
+            .iter()
+            .map(|t| t.binding)
+            .chain(layout.samplers.iter().skip(1).map(|s| s.binding))
+            .max();
+        if let Some(last) = last.filter(|&b| b > abi::MAX_BINDING) {
             let path = "abi.textures.first_binding";
+            let maps = layout.textures.len() as u32;
+            let extra = layout.samplers.len() as u32 - 1;
             return Err(self.error(
                 Kind::OutOfRange,
                 path,
                 path,
                 format!(
-                    "{path} is {}, so the last of the scene's {maps} maps would be at binding {}, out of range",
+                    "{path} is {}, so the last of the scene's {maps} maps and {extra} further samplers would be at binding {last}, out of range",
                     abi.textures.first,
-                    abi.textures.first + maps - 1
                 ),
                 format!(
-                    "at most {} for {maps} maps (bindings go to {})",
-                    abi::MAX_BINDING + 1 - maps,
+                    "at most {} for {maps} maps and {extra} further samplers (bindings go to {})",
+                    (abi::MAX_BINDING + 1).saturating_sub(maps + extra),
                     abi::MAX_BINDING
                 ),
             ));
@@ -428,28 +437,16 @@ fn scope_names(
             abi::ENVIRONMENT_MAP,
         ] {
             names.push((None, global(map), format!("the map `{map}`")));
+            let sampler = format!("{map}{}", abi::SAMPLER_SUFFIX);
+            names.push((None, global(&sampler), format!("the sampler `{sampler}`")));
         }
     }
     names
 }
 
-/// The names of the maps the scene has, in binding order.
-fn map_names(scene: &Scene) -> Vec<&'static str> {
-    let t = &scene.textures;
-    [
-        (t.diffuse.is_some(), abi::DIFFUSE_MAP),
-        (t.specular.is_some(), abi::SPECULAR_MAP),
-        (t.normal.is_some(), abi::NORMAL_MAP),
-        (t.bump.is_some(), abi::BUMP_MAP),
-        (t.environment.is_some(), abi::ENVIRONMENT_MAP),
-    ]
-    .into_iter()
-    .filter_map(|(present, name)| present.then_some(name))
-    .collect()
-}
-
 /// The resources of the whole shaders, in the order they are checked:
-/// the uniform block, the transforms, the sampler, the maps.
+/// the uniform block, the transforms, the first sampler, the maps, the
+/// further samplers.
 fn placed(scene: &Scene) -> Vec<Placed> {
     let abi = &scene.abi;
     let mut placed = Vec::new();
@@ -470,19 +467,39 @@ fn placed(scene: &Scene) -> Vec<Placed> {
         });
     }
     if scene.textures.any() {
+        let layout = crate::lighting::scene_texture_layout(scene);
+        let group = abi.textures.group;
         placed.push(Placed {
             what: "the sampler (abi.textures.sampler)".into(),
             slot: abi.textures.sampler_slot(),
             group_path: "abi.textures.group",
             binding_path: "abi.textures.sampler",
         });
-        for (index, name) in map_names(scene).into_iter().enumerate() {
-            let index = index as u32;
+        for (index, texture) in layout.textures.iter().enumerate() {
             placed.push(Placed {
-                what: format!("the map `{name}` (abi.textures.first_binding + {index})"),
+                what: format!(
+                    "the map `{}` (abi.textures.first_binding + {index})",
+                    texture.name
+                ),
                 slot: Slot {
-                    group: abi.textures.group,
-                    binding: abi.textures.map(index),
+                    group,
+                    binding: texture.binding,
+                },
+                group_path: "abi.textures.group",
+                binding_path: "abi.textures.first_binding",
+            });
+        }
+        // Each further sampler (a map sampled another way than the first),
+        // after the maps.
+        for sampler in layout.samplers.iter().skip(1) {
+            placed.push(Placed {
+                what: format!(
+                    "the sampler `{}` (after the maps from abi.textures.first_binding)",
+                    sampler.name
+                ),
+                slot: Slot {
+                    group,
+                    binding: sampler.binding,
                 },
                 group_path: "abi.textures.group",
                 binding_path: "abi.textures.first_binding",
