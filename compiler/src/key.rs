@@ -377,6 +377,11 @@ impl Writer {
                 self.u8(14);
                 self.u32(u32::from(texture));
             }
+            Expr::Column(h, k) => {
+                self.u8(15);
+                self.handle(h);
+                self.u8(k);
+            }
             Expr::Select {
                 condition,
                 accept,

@@ -317,7 +317,14 @@ impl Uber {
         }
         set(p.local_viewer, flag(scene.local_viewer));
         set(p.separate_specular, flag(scene.separate_specular));
-        set(p.normalize, flag(scene.normalize));
+        set(
+            p.normalize,
+            scalar(match (scene.normalize, scene.rescale_normal) {
+                (true, _) => 1.0,
+                (false, true) => 2.0,
+                (false, false) => 0.0,
+            }),
+        );
         let (mode, fog, color) = fog_uniforms(scene);
         set(p.fog_mode, scalar(mode));
         set(p.fog, fog);

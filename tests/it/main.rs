@@ -13,6 +13,7 @@ mod guards;
 mod half;
 mod module_form;
 mod preview;
+mod ranges;
 mod reference;
 mod shapes;
 mod spec_errors;

@@ -263,10 +263,14 @@ fn check(param: Param, arg: &str, allowed: &str) -> String {
                 Range::Any => format!("!{arg}.is_finite()"),
                 Range::Unit
                 | Range::TextureSize
+                | Range::Positive
+                | Range::Spread
                 | Range::Location
                 | Range::Group
                 | Range::Binding => {
-                    unreachable!("no runtime parameter is a texel, a texture size or an ABI number")
+                    unreachable!(
+                        "no runtime parameter is a texel, a texture size, a declared range or an ABI number"
+                    )
                 }
             };
             let (value, stored) = if cutoff {

@@ -250,7 +250,6 @@ fn module_header(lowered: &Lowered, functions: &abi::ModuleInterface) -> String 
 
 /// A SPIR-V 1.0 module holding both entry points.
 pub fn spirv(lowered: &Lowered, options: SpirvOptions) -> Result<Vec<u32>, EmitError> {
-    use naga::back::spv::WriterFlags;
     if lowered.interface.module.is_some() {
         return Err(EmitError::ModuleForm {
             target: "SPIR-V",
@@ -265,6 +264,18 @@ pub fn spirv(lowered: &Lowered, options: SpirvOptions) -> Result<Vec<u32>, EmitE
             found: lowered.depth,
         });
     }
+    spirv_of(&lowered.module, &lowered.info, options)
+}
+
+/// Any validated naga module as SPIR-V, with exactly the options [`spirv`]
+/// uses: so that a baseline written by hand (in WGSL, through naga's
+/// front end) is compared with lightc's output on equal terms.
+pub fn spirv_of(
+    module: &naga::Module,
+    info: &naga::valid::ModuleInfo,
+    options: SpirvOptions,
+) -> Result<Vec<u32>, EmitError> {
+    use naga::back::spv::WriterFlags;
     let mut flags = WriterFlags::LABEL_VARYINGS;
     // `PointSize = 1` only when asked: `lightc validate` draws point lists
     // (wgpu forces it into every module it writes itself), but SPIRV-Cross
@@ -285,8 +296,8 @@ pub fn spirv(lowered: &Lowered, options: SpirvOptions) -> Result<Vec<u32>, EmitE
         ..naga::back::spv::Options::default()
     };
     Ok(naga::back::spv::write_vec(
-        &lowered.module,
-        &lowered.info,
+        module,
+        info,
         &spv_options,
         None,
     )?)

@@ -402,17 +402,41 @@ fn eye_position(program: &Program) -> Option<crate::ir::Handle> {
         })
 }
 
-/// The eye-space normal node, `normal_matrix × normal`, if live.
+/// The eye-space normal node, `normal_matrix × normal`, if live; with
+/// `GL_RESCALE_NORMAL` (`normalize: Rescale`) the rescaled one, `f ·
+/// (normal_matrix × normal)`: GL rescales as part of the normal's
+/// transformation (GL 2.1 §2.11.3), so the factor, which reads the normal
+/// matrix, is the transforms' and the application passes the rescaled
+/// normal.
 fn eye_normal(program: &Program) -> Option<crate::ir::Handle> {
     let is = |h: crate::ir::Handle, expr: &Expr| program.node(h).expr == *expr;
-    (0..program.nodes.len())
-        .map(crate::ir::Handle::new)
-        .find(|&h| match program.node(h).expr {
-            Expr::Binary(Binary::Mul, nm, n) => {
-                is(nm, &Expr::Uniform(Uniform::NormalMatrix)) && is(n, &Expr::Input(Input::Normal))
+    let handles = || (0..program.nodes.len()).map(crate::ir::Handle::new);
+    let transformed = handles().find(|&h| match program.node(h).expr {
+        Expr::Binary(Binary::Mul, nm, n) => {
+            is(nm, &Expr::Uniform(Uniform::NormalMatrix)) && is(n, &Expr::Input(Input::Normal))
+        }
+        _ => false,
+    })?;
+    // The rescale factor: `inverseSqrt(dot(c, c))`, `c` the normal
+    // matrix's third column.
+    let is_factor = |g: crate::ir::Handle| match program.node(g).expr {
+        Expr::Unary(crate::ir::Unary::InverseSqrt, d) => match program.node(d).expr {
+            Expr::Binary(Binary::Dot, a, b) => {
+                a == b
+                    && matches!(program.node(a).expr, Expr::Column(m, 2)
+                        if is(m, &Expr::Uniform(Uniform::NormalMatrix)))
             }
             _ => false,
-        })
+        },
+        _ => false,
+    };
+    let rescaled = handles().find(|&h| match program.node(h).expr {
+        Expr::Binary(Binary::Mul, a, b) => {
+            (a == transformed && is_factor(b)) || (b == transformed && is_factor(a))
+        }
+        _ => false,
+    });
+    Some(rescaled.unwrap_or(transformed))
 }
 
 /// Fails when the nodes `roots` need, below the arguments already bound,

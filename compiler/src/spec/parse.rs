@@ -9,8 +9,8 @@ use super::check::{self, Source as Text};
 use super::error::{SpecError, SpecErrorKind as Kind};
 use super::locate::{self, Locations, Token, TokenKind};
 use super::raw::{
-    RawAbi, RawEnvironment, RawFog, RawLight, RawMap, RawMaterial, RawMipmaps, RawScene, RawSource,
-    RawTextures, RawTransforms,
+    NormalizeMode, RawAbi, RawEnvironment, RawFog, RawLight, RawMap, RawMaterial, RawMipmaps,
+    RawNormalize, RawScene, RawSource, RawTextures, RawTransforms,
 };
 use super::schema::{self, Shape};
 use super::{
@@ -116,7 +116,8 @@ fn resolve(raw: RawScene) -> Scene {
         two_side: raw.two_side.unwrap_or(defaults.two_side),
         separate_specular: raw.separate_specular.unwrap_or(defaults.separate_specular),
         scene_ambient: raw.scene_ambient.unwrap_or(defaults.scene_ambient),
-        normalize: raw.normalize.unwrap_or(defaults.normalize),
+        normalize: raw.normalize == Some(RawNormalize::Flag(true)),
+        rescale_normal: raw.normalize == Some(RawNormalize::Mode(NormalizeMode::Rescale)),
         model_view: raw.model_view.unwrap_or(defaults.model_view),
         front: raw.front.map_or_else(Material::default, material),
         back: raw.back.map(material),
@@ -126,6 +127,14 @@ fn resolve(raw: RawScene) -> Scene {
         textures: Textures::default(),
         output: raw.output.unwrap_or_default(),
         abi: raw.abi.map_or_else(Default::default, abi),
+        ranges: raw.ranges.map_or_else(Default::default, |r| super::Ranges {
+            position: r.position,
+            normal_length: r.normal_length,
+            normal_spread: r.normal_spread,
+            model_view_scale: r.model_view_scale,
+            eye_distance: r.eye_distance,
+            eye_depth: r.eye_depth,
+        }),
         lights: match raw.lights {
             Some(lights) => lights
                 .into_iter()
@@ -494,6 +503,11 @@ fn from_ron(err: &SpannedError, text: &str, locations: &Locations, file_name: &s
             return unclosed_bracket(text, locations, open, file_name);
         }
     }
+    if let RonError::Message(message) = &err.code {
+        if message.contains("RawNormalize") {
+            return wrong_normalize(text, locations, file_name, start);
+        }
+    }
     let culprit = Culprit::new(text, locations, file_name, start);
     if let Some(error) = culprit.mismatched_bracket(&err.code) {
         return error;
@@ -503,6 +517,24 @@ fn from_ron(err: &SpannedError, text: &str, locations: &Locations, file_name: &s
         .or_else(|| culprit.wrong_value(&err.code))
         .or_else(|| culprit.wrong_length(&err.code))
         .unwrap_or_else(|| culprit.syntax_error(&err.code))
+}
+
+/// `normalize` is neither a boolean nor `Rescale`: ron reads it through an
+/// untagged enum, whose error says nothing of where or what.
+fn wrong_normalize(text: &str, locations: &Locations, file_name: &str, start: usize) -> SpecError {
+    let span = locations
+        .span_of("normalize")
+        .unwrap_or(start..(start + 1).min(text.len()));
+    let written = text.get(span.clone()).unwrap_or("").trim();
+    let shape = Shape::Normalize;
+    SpecError::new(
+        Kind::WrongType,
+        file_name,
+        format!("normalize must be {}, found `{written}`", shape.noun()),
+    )
+    .at(text, span)
+    .in_field(Some("normalize"))
+    .allowing(shape.allowed())
 }
 
 /// The bracket that closes `bracket`.
@@ -1038,6 +1070,7 @@ mod tests {
             ("Scene(lights: [(zzz: 1)])", "lights[0]"),
             ("Scene(fog: (zzz: 1))", "fog"),
             ("Scene(textures: (zzz: 1))", "textures"),
+            ("Scene(ranges: (zzz: 1))", "ranges"),
             (
                 "Scene(textures: (diffuse: Checker(zzz: 1)))",
                 "textures.diffuse",

@@ -167,6 +167,16 @@ impl UserShader {
              var out: Varyings;\n    \
              out.clip = camera.projection * eye4;\n",
         );
+        if compiled.scene().rescale_normal && !compiled.scene().normalize {
+            // GL_RESCALE_NORMAL is the transforms' (the module takes the
+            // rescaled normal): f = 1 / |third column of the normal matrix|.
+            vertex_body = vertex_body.replace(
+                "let normal_eye = camera.normal_matrix * (model_normal * v.normal);",
+                "let nm = camera.normal_matrix * model_normal;\n    \
+                 let normal_eye = (camera.normal_matrix * (model_normal * v.normal)) \
+                 * inverseSqrt(dot(nm[2], nm[2]));",
+            );
+        }
         let shade_call = if per_fragment {
             let shade = module
                 .function("shade")

@@ -29,24 +29,20 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
 @fragment 
 fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>) -> @location(0) vec4<f32> {
     let _e3 = abs(varying1_);
-    let _e8 = max(max(_e3.x, _e3.y), _e3.z);
-    let _e10 = (_e8 > 0f);
-    let _e16 = vec3(0f);
-    let _e17 = select(_e16, normalize((varying1_ / vec3(select(1f, _e8, _e10)))), _e10);
-    let _e18 = abs(varying0_);
-    let _e23 = max(max(_e18.x, _e18.y), _e18.z);
-    let _e24 = (_e23 > 0f);
-    let _e29 = select(_e16, normalize((varying0_ / vec3(select(1f, _e23, _e24)))), _e24);
-    let _e37 = textureSample(environment_map, texture_sampler, (_e29 - ((2f * dot(_e29, _e17)) * _e17)));
-    let _e55 = (vec3<f32>(2f, 2f, 3f) - varying0_);
-    let _e56 = abs(_e55);
-    let _e61 = max(max(_e56.x, _e56.y), _e56.z);
-    let _e62 = (_e61 > 0f);
-    let _e67 = select(_e16, normalize((_e55 / vec3(select(1f, _e61, _e62)))), _e62);
-    let _e69 = max(dot(_e17, _e67), 0f);
-    let _e71 = vec3(1f);
-    let _e73 = (_e67 + vec3<f32>(0f, 0f, 1f));
-    let _e80 = max(dot(_e17, (_e73 * inverseSqrt(max(dot(_e73, _e73), 0.000000000000000000000000000000000000011754944f)))), 0f);
-    let _e90 = vec4<f32>(clamp((vec3(0.02f) + ((_e69 * vec3<f32>(0.35f, 0.35f, 0.4f)) + (select(0f, select(0f, pow(_e80, 48f), (_e80 > 0f)), (_e69 > 0f)) * vec3(0.6f)))), _e16, _e71), 1f);
-    return vec4<f32>(clamp((_e90.xyz + (vec3(0.5f) * _e37.xyz)), _e16, _e71), _e90.w);
+    let _e12 = (varying1_ * (1f / max(max(max(_e3.x, _e3.y), _e3.z), 0.000000000000000000000000000000000000011754944f)));
+    let _e16 = (_e12 * inverseSqrt(max(dot(_e12, _e12), 0.000000000000000000000000000000000000011754944f)));
+    let _e17 = abs(varying0_);
+    let _e25 = (varying0_ * (1f / max(max(max(_e17.x, _e17.y), _e17.z), 0.000000000000000000000000000000000000011754944f)));
+    let _e29 = (_e25 * inverseSqrt(max(dot(_e25, _e25), 0.000000000000000000000000000000000000011754944f)));
+    let _e37 = textureSample(environment_map, texture_sampler, (_e29 - ((2f * dot(_e29, _e16)) * _e16)));
+    let _e46 = vec3(0f);
+    let _e58 = (vec3<f32>(2f, 2f, 3f) - varying0_);
+    let _e59 = abs(_e58);
+    let _e67 = (_e58 * (1f / max(max(max(_e59.x, _e59.y), _e59.z), 0.000000000000000000000000000000000000011754944f)));
+    let _e71 = (_e67 * inverseSqrt(max(dot(_e67, _e67), 0.000000000000000000000000000000000000011754944f)));
+    let _e73 = max(dot(_e16, _e71), 0f);
+    let _e75 = vec3(1f);
+    let _e77 = (_e71 + vec3<f32>(0f, 0f, 1f));
+    let _e91 = vec4<f32>(clamp((vec3(0.02f) + ((_e73 * vec3<f32>(0.35f, 0.35f, 0.4f)) + (select(0f, pow(max((dot(_e16, _e77) * inverseSqrt(max(dot(_e77, _e77), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 48f), (_e73 > 0f)) * vec3(0.6f)))), _e46, _e75), 1f);
+    return vec4<f32>(clamp((_e91.xyz + (vec3(0.5f) * _e37.xyz)), _e46, _e75), _e91.w);
 }

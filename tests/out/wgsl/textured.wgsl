@@ -32,27 +32,23 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>, @lo
 @fragment 
 fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>, @location(2) varying2_: vec2<f32>) -> @location(0) vec4<f32> {
     let _e4 = abs(varying1_);
-    let _e9 = max(max(_e4.x, _e4.y), _e4.z);
-    let _e11 = (_e9 > 0f);
-    let _e17 = vec3(0f);
-    let _e18 = select(_e17, normalize((varying1_ / vec3(select(1f, _e9, _e11)))), _e11);
-    let _e28 = textureSample(diffuse_map, texture_sampler, varying2_);
-    let _e29 = _e28.xyz;
-    let _e32 = (vec3(0.9f) * _e29);
-    let _e35 = textureSample(specular_map, texture_sampler, varying2_);
-    let _e40 = -(varying0_);
-    let _e41 = abs(_e40);
-    let _e46 = max(max(_e41.x, _e41.y), _e41.z);
-    let _e47 = (_e46 > 0f);
-    let _e58 = (vec3<f32>(1f, 2f, 3f) - varying0_);
-    let _e59 = abs(_e58);
-    let _e64 = max(max(_e59.x, _e59.y), _e59.z);
-    let _e65 = (_e64 > 0f);
-    let _e68 = (_e58 / vec3(select(1f, _e64, _e65)));
-    let _e69 = length(_e68);
-    let _e72 = select(_e17, (_e68 / vec3(_e69)), _e65);
-    let _e78 = max(dot(_e18, _e72), 0f);
-    let _e80 = (_e72 + select(_e17, normalize((_e40 / vec3(select(1f, _e46, _e47)))), _e47));
-    let _e87 = max(dot(_e18, (_e80 * inverseSqrt(max(dot(_e80, _e80), 0.000000000000000000000000000000000000011754944f)))), 0f);
-    return vec4<f32>(clamp(((((vec3(0.3f) * _e29) * vec3(0.2f)) + ((1f / (1f + ((_e64 * _e69) * 0.05f))) * ((_e78 * _e32) + (select(0f, select(0f, pow(_e87, 32f), (_e87 > 0f)), (_e78 > 0f)) * _e35.xyz)))) + (max(dot(_e18, vec3<f32>(-0.6666667f, 0.33333334f, 0.6666667f)), 0f) * (_e32 * vec3<f32>(0.3f, 0.3f, 0.4f)))), _e17, vec3(1f)), _e28.w);
+    let _e13 = (varying1_ * (1f / max(max(max(_e4.x, _e4.y), _e4.z), 0.000000000000000000000000000000000000011754944f)));
+    let _e17 = (_e13 * inverseSqrt(max(dot(_e13, _e13), 0.000000000000000000000000000000000000011754944f)));
+    let _e30 = textureSample(diffuse_map, texture_sampler, varying2_);
+    let _e31 = _e30.xyz;
+    let _e34 = (vec3(0.9f) * _e31);
+    let _e37 = textureSample(specular_map, texture_sampler, varying2_);
+    let _e42 = -(varying0_);
+    let _e43 = abs(_e42);
+    let _e51 = (_e42 * (1f / max(max(max(_e43.x, _e43.y), _e43.z), 0.000000000000000000000000000000000000011754944f)));
+    let _e61 = (vec3<f32>(1f, 2f, 3f) - varying0_);
+    let _e62 = abs(_e61);
+    let _e67 = max(max(_e62.x, _e62.y), _e62.z);
+    let _e70 = (_e61 * (1f / max(_e67, 0.000000000000000000000000000000000000011754944f)));
+    let _e71 = dot(_e70, _e70);
+    let _e73 = inverseSqrt(max(_e71, 0.000000000000000000000000000000000000011754944f));
+    let _e74 = (_e70 * _e73);
+    let _e81 = max(dot(_e17, _e74), 0f);
+    let _e83 = (_e74 + (_e51 * inverseSqrt(max(dot(_e51, _e51), 0.000000000000000000000000000000000000011754944f))));
+    return vec4<f32>(clamp(((((vec3(0.3f) * _e31) * vec3(0.2f)) + ((1f / (1f + ((_e67 * (_e71 * _e73)) * 0.05f))) * ((_e81 * _e34) + (select(0f, pow(max((dot(_e17, _e83) * inverseSqrt(max(dot(_e83, _e83), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 32f), (_e81 > 0f)) * _e37.xyz)))) + (max(dot(_e17, vec3<f32>(-0.6666667f, 0.33333334f, 0.6666667f)), 0f) * (_e34 * vec3<f32>(0.3f, 0.3f, 0.4f)))), vec3(0f), vec3(1f)), _e30.w);
 }
