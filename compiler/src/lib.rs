@@ -168,7 +168,10 @@ pub struct Options {
 }
 
 /// Any error lightc reports.
-#[derive(Debug, thiserror::Error)]
+///
+/// Its `Debug` is its `Display` without a leading `error: `, so that
+/// `fn main() -> Result<(), lightc::Error>` prints one prefix, Rust's `Error: `.
+#[derive(thiserror::Error)]
 pub enum Error {
     /// The spec is invalid.
     #[error(transparent)]
@@ -179,6 +182,13 @@ pub enum Error {
     /// A backend failed.
     #[error(transparent)]
     Emit(#[from] EmitError),
+}
+
+impl std::fmt::Debug for Error {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let message = self.to_string();
+        f.write_str(message.strip_prefix("error: ").unwrap_or(&message))
+    }
 }
 
 /// A compiled scene: its IR and the validated naga module.
@@ -316,6 +326,11 @@ impl Compiled {
     }
 
     /// GLSL for one stage, with the options it was compiled with.
+    ///
+    /// The `Half` tier is refused whatever the scene folds to: a scene
+    /// whose lights all fold away computes nothing in f16, but the tier is
+    /// what the spec asks for, and the answer must not depend on how much
+    /// of the scene is constant (`docs/accuracy.md`).
     pub fn glsl(&self, version: GlslVersion, stage: Stage) -> Result<String, EmitError> {
         self.glsl_with(version, stage, self.options.glsl)
     }
@@ -328,6 +343,10 @@ impl Compiled {
         stage: Stage,
         options: GlslOptions,
     ) -> Result<String, EmitError> {
+        // The module form's refusal first: it has no GLSL in any tier.
+        if self.scene.accuracy == Accuracy::Half && self.lowered.interface.module.is_none() {
+            return Err(emit::half_glsl_error());
+        }
         emit::glsl(self.lowered_for(options.depth())?, version, stage, options)
     }
 

@@ -7,6 +7,7 @@ mod brdf;
 mod consumers;
 mod environment;
 mod fog;
+mod fuzz;
 mod golden;
 mod gpu;
 mod guards;
