@@ -26,6 +26,24 @@
 //! Varyings between the stages are internal: `PerVertex` passes the
 //! colour (and the back colour when two-sided), `PerFragment` the
 //! eye-space position and normal, each at the next location from 0.
+//!
+//! The constants are the default ABI. A spec may choose another
+//! (`abi: (...)`): [`Abi`] holds the choices (`choice.rs`), and
+//! [`Interface`] what one compiled scene binds under them
+//! (`interface.rs`), which the lowering, the bindings and the runtime read.
+
+mod choice;
+pub(crate) mod interface;
+
+pub use choice::{
+    Abi, Attribute, AttributeKind, Attributes, Form, IDENTIFIER_ALLOWED, MAX_BINDING, MAX_GROUP,
+    MAX_LOCATION, Slot, TextureBindings, TransformSource, UniformBlock, UserTransforms,
+    VertexFormat, identifier_problem,
+};
+pub use interface::{
+    Interface, ModuleFunction, ModuleInterface, Port, Resource, ResourceKind, Returns,
+    USER_TRANSFORMS_VAR,
+};
 
 use crate::ir::{Sampler, SamplerDecl, Texture, Uniform};
 
@@ -75,12 +93,13 @@ pub const BUMP_MAP: &str = "bump_map";
 /// The environment cube map's variable name (a `texture_cube<f32>`).
 pub const ENVIRONMENT_MAP: &str = "environment_map";
 /// The GLSL names of the sampler uniform of the texture at `binding` of
-/// [`TEXTURES_GROUP`]: in the vertex stage, then in the fragment stage
-/// (naga's GLSL writer names them `_group_G_binding_B_vs` and `_fs`).
-/// GLSL 330 and ES 300 have no `layout(binding)`, so an application sets
-/// each one's texture unit by name (`docs/abi.md`).
-pub fn glsl_texture_names(binding: u32) -> [String; 2] {
-    ["vs", "fs"].map(|stage| format!("_group_{TEXTURES_GROUP}_binding_{binding}_{stage}"))
+/// the textures' bind group `group` (the ABI's, [`TEXTURES_GROUP`] by
+/// default): in the vertex stage, then in the fragment stage (naga's GLSL
+/// writer names them `_group_G_binding_B_vs` and `_fs`). GLSL 330 and ES
+/// 300 have no `layout(binding)`, so an application sets each one's
+/// texture unit by name (`docs/abi.md`).
+pub fn glsl_texture_names(group: u32, binding: u32) -> [String; 2] {
+    ["vs", "fs"].map(|stage| format!("_group_{group}_binding_{binding}_{stage}"))
 }
 
 /// The vertex output struct's name.
@@ -107,8 +126,9 @@ pub const TRANSFORMS_MEMBERS: [(Uniform, u32); 3] = [
     (Uniform::NormalMatrix, 128),
 ];
 
-/// The member index of a uniform in `Transforms`: the three transforms,
-/// then the parameters in order.
+/// The member index of a uniform in `Transforms` under the default ABI:
+/// the three transforms, then the parameters in order
+/// ([`UniformLayout::index_of`] for any layout).
 pub fn member_index(u: Uniform) -> u32 {
     if let Uniform::Param { index, .. } = u {
         return TRANSFORMS_MEMBERS.len() as u32 + u32::from(index);
@@ -127,7 +147,8 @@ pub fn varying_name(location: usize) -> String {
 /// One member of the uniform block.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct UniformMember {
-    /// The member's name in the shader (`model_view`, `lights_0_position`).
+    /// The member's name in the shader (`model_view`, `lights_0_position`),
+    /// after the ABI's member prefix.
     pub name: String,
     /// What it holds.
     pub uniform: Uniform,
@@ -137,24 +158,60 @@ pub struct UniformMember {
     pub size: u32,
 }
 
-/// The uniform block's layout: the transforms, then each runtime parameter.
+/// The uniform block's layout: the transforms (when the block holds
+/// them), then each runtime parameter.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct UniformLayout {
     /// The members in block order.
     pub members: Vec<UniformMember>,
-    /// The block's size in bytes, a multiple of 16.
+    /// The block's size in bytes, a multiple of 16; 0 for a block with no
+    /// members, which the shaders do not declare.
     pub size: u32,
 }
 
-/// Lays out the uniform block for these parameters, by WGSL's rules for
-/// the uniform address space: `f32` aligns to 4, `vec3<f32>` and
-/// `vec4<f32>` to 16 (a `vec3` is 12 bytes, so a following `f32` may sit
-/// in its last 4), and the struct to 16.
+impl UniformLayout {
+    /// The member index of a uniform, when the block holds it.
+    pub fn index_of(&self, uniform: Uniform) -> Option<u32> {
+        self.members
+            .iter()
+            .position(|m| m.uniform == uniform)
+            .map(|i| i as u32)
+    }
+
+    /// Whether the block has no members (and is not declared).
+    pub fn is_empty(&self) -> bool {
+        self.members.is_empty()
+    }
+}
+
+/// Lays out the default ABI's uniform block for these parameters
+/// ([`layout`] with the transforms and no member prefix).
 pub fn uniform_layout(params: &[crate::ir::ParamDecl]) -> UniformLayout {
-    let mut members: Vec<UniformMember> = TRANSFORMS_MEMBERS
+    layout(params, true, "")
+}
+
+/// Lays out a uniform block, by WGSL's rules for the uniform address
+/// space: `f32` aligns to 4, `vec3<f32>` and `vec4<f32>` to 16 (a `vec3`
+/// is 12 bytes, so a following `f32` may sit in its last 4), and the
+/// struct to 16. With `transforms`, the three transforms come first
+/// (176 bytes); every member's name starts with `member_prefix`.
+pub fn layout(
+    params: &[crate::ir::ParamDecl],
+    transforms: bool,
+    member_prefix: &str,
+) -> UniformLayout {
+    let transform_members = if transforms {
+        &TRANSFORMS_MEMBERS[..]
+    } else {
+        &[]
+    };
+    let mut members: Vec<UniformMember> = transform_members
         .iter()
         .map(|&(uniform, offset)| UniformMember {
-            name: uniform.name().expect("transforms are named").into(),
+            name: format!(
+                "{member_prefix}{}",
+                uniform.name().expect("transforms are named")
+            ),
             uniform,
             offset,
             size: if uniform == Uniform::NormalMatrix {
@@ -164,7 +221,7 @@ pub fn uniform_layout(params: &[crate::ir::ParamDecl]) -> UniformLayout {
             },
         })
         .collect();
-    let mut end = TRANSFORMS_SIZE;
+    let mut end = if transforms { TRANSFORMS_SIZE } else { 0 };
     for (index, param) in params.iter().enumerate() {
         let (size, align) = match param.width {
             1 => (4, 4),
@@ -174,7 +231,7 @@ pub fn uniform_layout(params: &[crate::ir::ParamDecl]) -> UniformLayout {
         };
         let offset = end.div_ceil(align) * align;
         members.push(UniformMember {
-            name: param.ident.clone(),
+            name: format!("{member_prefix}{}", param.ident),
             uniform: Uniform::Param {
                 index: index as u16,
                 width: param.width,
@@ -217,15 +274,18 @@ pub struct MapInterface {
 ///
 /// - maps sampled the same way share one sampler; a cube map shares any
 ///   sampler of its filter and mipmaps (a cube ignores address modes);
-/// - the first sampler is [`SAMPLER_VAR`] at [`SAMPLER_BINDING`], the
-///   textures take the bindings from [`FIRST_TEXTURE_BINDING`] densely,
-///   and each further sampler (named after the first map that uses it,
-///   with [`SAMPLER_SUFFIX`]) the bindings after the last texture.
+/// - the first sampler is [`SAMPLER_VAR`] at the ABI's sampler binding
+///   (`bindings.sampler`, [`SAMPLER_BINDING`] by default), the textures
+///   take the bindings from `bindings.first` ([`FIRST_TEXTURE_BINDING`])
+///   densely, and each further sampler (named after the first map that
+///   uses it, with [`SAMPLER_SUFFIX`]) the bindings after the last texture
+///   (and after the first sampler, where the ABI put that one after the
+///   textures).
 ///
 /// A scene whose maps are all sampled one way (every scene written before
 /// declarations: all nearest and repeating) thus binds exactly as before:
-/// one sampler at 0 and the textures at 1, 2, …
-pub fn texture_layout(maps: &[MapInterface]) -> TextureLayout {
+/// one sampler at 0 and the textures at 1, 2, … under the default ABI.
+pub fn texture_layout(maps: &[MapInterface], bindings: &TextureBindings) -> TextureLayout {
     let mut samplers: Vec<(String, Sampler)> = Vec::new();
     let mut users: Vec<u16> = Vec::new();
     for map in maps {
@@ -249,13 +309,14 @@ pub fn texture_layout(maps: &[MapInterface]) -> TextureLayout {
         users.push(u16::try_from(index).expect("five maps at most"));
     }
     let count = maps.len() as u32;
+    let extra = (bindings.first + count).max(bindings.sampler + 1);
     let textures = maps
         .iter()
         .zip(&users)
         .enumerate()
         .map(|(k, (map, &sampler))| Texture {
             name: map.name.clone(),
-            binding: FIRST_TEXTURE_BINDING + k as u32,
+            binding: bindings.map(k as u32),
             sampler,
             cube: map.cube,
         })
@@ -266,9 +327,9 @@ pub fn texture_layout(maps: &[MapInterface]) -> TextureLayout {
         .map(|(k, (name, sampler))| SamplerDecl {
             name,
             binding: if k == 0 {
-                SAMPLER_BINDING
+                bindings.sampler
             } else {
-                FIRST_TEXTURE_BINDING + count + k as u32 - 1
+                extra + k as u32 - 1
             },
             sampler,
         })

@@ -158,7 +158,7 @@ impl<V: Send + Sync + 'static> Cache<V> {
     /// The key of `scene` for this cache, and its program.
     pub fn key(&self, scene: &Scene) -> (VariantKey, ir::Program) {
         let program = crate::build_program(scene, &self.options);
-        let key = VariantKey::of_program(&program, &self.options, self.target);
+        let key = VariantKey::of_program(scene, &program, &self.options, self.target);
         (key, program)
     }
 

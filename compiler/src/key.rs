@@ -33,6 +33,7 @@ use std::fmt;
 
 use sha2::{Digest, Sha256};
 
+use crate::abi::{Abi, Attribute, Form, Slot, TransformSource, UniformBlock};
 use crate::emit::{GlslOptions, GlslVersion, SpirvOptions};
 use crate::ir::{
     Address, Binary, Builtin, Const, Expr, Filter, Handle, Input, Node, ParamDecl, Program,
@@ -73,12 +74,25 @@ impl VariantKey {
     /// program is built (and optimised), not lowered or emitted.
     pub fn new(scene: &Scene, options: &Options, target: Target) -> VariantKey {
         let program = crate::build_program(scene, options);
-        VariantKey::of_program(&program, options, target)
+        VariantKey::of_program(scene, &program, options, target)
     }
 
-    /// The key of a built program compiled with `options` for `target`.
-    pub fn of_program(program: &Program, options: &Options, target: Target) -> VariantKey {
-        of_lowering(program, options, &LowerOptions::default(), target)
+    /// The key of `scene`'s built program (`crate::build_program`)
+    /// compiled with `options` for `target`: the program, the options'
+    /// form, and the scene's ABI and shading frequency, which the lowering
+    /// reads beside the program.
+    pub fn of_program(
+        scene: &Scene,
+        program: &Program,
+        options: &Options,
+        target: Target,
+    ) -> VariantKey {
+        of_lowering(
+            program,
+            options,
+            &crate::lowering_for(scene, options),
+            target,
+        )
     }
 
     /// The digest's bytes.
@@ -96,14 +110,16 @@ pub(crate) fn of_lowering(
     target: Target,
 ) -> VariantKey {
     let mut w = Writer(Sha256::new());
-    w.str("lightc variant key 2");
+    w.str("lightc variant key 3");
     w.str(env!("CARGO_PKG_VERSION"));
     // `Options::specialize` is in the program already; only the
     // target's own options are added.
+    // `Options::form` is in `lowering` (`crate::lowering_for`).
     let Options {
         spirv,
         glsl,
         specialize: _,
+        form: _,
     } = *options;
     match target {
         Target::Wgsl => w.u8(0),
@@ -131,13 +147,28 @@ pub(crate) fn of_lowering(
         }
     }
     w.program(program);
-    let LowerOptions { depth, overrides } = lowering;
+    let LowerOptions {
+        depth,
+        overrides,
+        abi,
+        form,
+        shading,
+    } = lowering;
     w.u8(match depth {
         ClipDepth::ZeroToOne => 0,
         ClipDepth::MinusOneToOne => 1,
     });
     w.len(overrides.len());
     overrides.iter().for_each(|&i| w.u32(i.into()));
+    w.u8(match form {
+        Form::Whole => 0,
+        Form::Module => 1,
+    });
+    w.u8(match shading {
+        crate::Shading::PerVertex => 0,
+        crate::Shading::PerFragment => 1,
+    });
+    w.abi(abi);
     VariantKey(w.0.finalize().into())
 }
 
@@ -381,6 +412,72 @@ impl Writer {
                 Address::MirroredRepeat => 2,
             });
         }
+    }
+
+    /// Every ABI choice, field by field (destructured, so that a new field
+    /// cannot be left out).
+    fn abi(&mut self, abi: &Abi) {
+        let Abi {
+            prefix,
+            import_path,
+            vertex_entry,
+            fragment_entry,
+            attributes,
+            uniforms,
+            textures,
+            transforms,
+        } = abi;
+        self.str(prefix);
+        match import_path {
+            None => self.u8(0),
+            Some(path) => {
+                self.u8(1);
+                self.str(path);
+            }
+        }
+        self.str(vertex_entry);
+        self.str(fragment_entry);
+        for kind in crate::abi::AttributeKind::ALL {
+            let Attribute { location, format } = attributes.get(kind);
+            self.u32(location);
+            self.str(format.name());
+        }
+        let UniformBlock {
+            slot,
+            struct_name,
+            member_prefix,
+        } = uniforms;
+        self.slot(*slot);
+        match struct_name {
+            None => self.u8(0),
+            Some(name) => {
+                self.u8(1);
+                self.str(name);
+            }
+        }
+        self.str(member_prefix);
+        let crate::abi::TextureBindings {
+            group,
+            sampler,
+            first,
+        } = *textures;
+        self.u32(group);
+        self.u32(sampler);
+        self.u32(first);
+        match transforms {
+            TransformSource::Block => self.u8(0),
+            TransformSource::User(user) => {
+                self.u8(1);
+                self.slot(user.slot);
+                self.str(&user.struct_name);
+                user.members().iter().for_each(|m| self.str(m));
+            }
+        }
+    }
+
+    fn slot(&mut self, slot: Slot) {
+        self.u32(slot.group);
+        self.u32(slot.binding);
     }
 
     fn program(&mut self, program: &Program) {

@@ -50,6 +50,11 @@
 //!               reference (f64)                        interp (f64, f32)
 //! ```
 //!
+//! A spec's `abi: (...)` chooses how the shaders meet the application
+//! ([`abi::Abi`]; [`Compiled::interface`] is what they then bind), and
+//! [`Options::form`] = [`abi::Form::Module`] writes the lighting as WGSL
+//! functions for a renderer's own shaders (`docs/abi.md`).
+//!
 //! The public modules are the interface: [`spec`] (the format and its
 //! errors), [`abi`] (what an application binds), [`emit`]'s options,
 //! [`interp`] and [`reference`](mod@reference) (the two evaluators), [`bindings`] and
@@ -157,6 +162,9 @@ pub struct Options {
     /// How far the shader is specialised to its scene; `Specialize::None`
     /// is the everything-on baseline.
     pub specialize: Specialize,
+    /// Whole shaders (the default), or the lighting as WGSL functions for
+    /// a renderer's own shaders (`docs/abi.md`, "Module form").
+    pub form: abi::Form,
 }
 
 /// Any error lightc reports.
@@ -214,20 +222,33 @@ pub fn build_program(scene: &Scene, options: &Options) -> ir::Program {
     )
 }
 
+/// How [`compile`] lowers `scene`'s program: in the options' form, under
+/// the scene's ABI, for its shading frequency, in WebGPU's clip depth.
+pub(crate) fn lowering_for(scene: &Scene, options: &Options) -> lower::LowerOptions {
+    lower::LowerOptions {
+        abi: scene.abi.clone(),
+        form: options.form,
+        shading: scene.shading,
+        ..lower::LowerOptions::default()
+    }
+}
+
 /// The second half of [`compile`]: lowers a program built from `scene`
-/// with `options` (by [`build_program`]) and validates the module.
+/// with `options` (by [`build_program`]) in the options' form under the
+/// scene's ABI, and validates the module.
 pub fn compile_program(
     scene: &Scene,
     options: &Options,
     program: ir::Program,
 ) -> Result<Compiled, Error> {
-    let lowered = lower::lower(&program)?;
+    let lowering = lowering_for(scene, options);
+    let lowered = lower::lower_with(&program, &lowering)?;
     Ok(Compiled {
         scene: scene.clone(),
         options: *options,
         program,
         lowered,
-        lowering: lower::LowerOptions::default(),
+        lowering,
         textures: std::sync::OnceLock::new(),
         gl_lowered: std::sync::OnceLock::new(),
     })
@@ -322,7 +343,8 @@ impl Compiled {
         stage: Stage,
         options: GlslOptions,
     ) -> Result<String, EmitError> {
-        if self.scene.accuracy == Accuracy::Half {
+        // The module form's refusal first: it has no GLSL in any tier.
+        if self.scene.accuracy == Accuracy::Half && self.lowered.interface.module.is_none() {
             return Err(emit::half_glsl_error());
         }
         emit::glsl(self.lowered_for(options.depth())?, version, stage, options)
@@ -366,9 +388,57 @@ impl Compiled {
         interp::Uniforms::for_model_view(self.scene.model_view, params)
     }
 
-    /// The uniform block's layout (`docs/abi.md`).
+    /// The uniform block's layout (`docs/abi.md`); no members when the
+    /// shaders declare no block (the transforms elsewhere and no runtime
+    /// parameters).
     pub fn uniform_layout(&self) -> &abi::UniformLayout {
         &self.lowered.layout
+    }
+
+    /// What the shaders bind under the scene's ABI: entry points,
+    /// attributes, every resource's group and binding, and the module
+    /// form's functions.
+    pub fn interface(&self) -> &abi::Interface {
+        &self.lowered.interface
+    }
+
+    /// The ABI the shaders were compiled with (the spec's `abi`).
+    pub fn abi(&self) -> &abi::Abi {
+        &self.lowered.abi
+    }
+
+    /// The bytes of a transforms struct (`transforms: User(...)`, or a
+    /// renderer's own): `model_view`, `projection` and `normal_matrix` at
+    /// offsets 0, 64 and 128 in WGSL's uniform layout, 176 bytes.
+    pub fn transforms_bytes(&self, uniforms: &interp::Uniforms<f64>) -> Vec<u8> {
+        let mut bytes = vec![0u8; abi::TRANSFORMS_SIZE as usize];
+        let mut put = |offset: usize, values: &[f64]| {
+            for (i, &v) in values.iter().enumerate() {
+                let at = offset + 4 * i;
+                bytes[at..at + 4].copy_from_slice(&(v as f32).to_le_bytes());
+            }
+        };
+        put(0, uniforms.model_view.as_flattened());
+        put(64, uniforms.projection.as_flattened());
+        for (c, column) in uniforms.normal_matrix.iter().enumerate() {
+            put(128 + 16 * c, column);
+        }
+        bytes
+    }
+
+    /// The bytes of every uniform buffer the whole shaders read, in the
+    /// interface's order (the order of `lightc_runtime`'s `Layout::of`):
+    /// the uniform block when declared, then the transforms struct when
+    /// the ABI has one.
+    pub fn draw_bytes(&self, uniforms: &interp::Uniforms<f64>) -> Vec<u8> {
+        let mut bytes = Vec::new();
+        if self.lowered.interface.uniforms().is_some() {
+            bytes.extend(self.uniform_bytes(uniforms));
+        }
+        if self.lowered.interface.transforms().is_some() {
+            bytes.extend(self.transforms_bytes(uniforms));
+        }
+        bytes
     }
 
     /// The runtime parameters, in uniform-block order.

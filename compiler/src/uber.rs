@@ -174,6 +174,8 @@ pub fn compile(shape: &Shape, options: &UberOptions) -> Result<Uber, UberError> 
             Switches::Uniforms => Vec::new(),
             Switches::Overrides => params.switches(),
         },
+        abi: template.abi.clone(),
+        shading: template.shading,
         ..crate::lower::LowerOptions::default()
     };
     let lowered = crate::lower::lower_with(&program, &lowering).map_err(crate::Error::from)?;

@@ -262,6 +262,7 @@ impl OnDemand {
     pub fn choose(&mut self, scene: &Scene) -> Result<(Choice, bool), String> {
         let program = lightc::build_program(scene, &Options::default());
         let key = lightc::VariantKey::of_program(
+            scene,
             &program,
             &Options::default(),
             key_target(self.options.target),

@@ -14,7 +14,9 @@ use std::time::{Duration, Instant};
 use lightc::uber::{self, Shape, Switches, UberOptions};
 use lightc::{Cache, CacheOptions, Lookup, Model, Options, Scene, Shading};
 use lightc_runtime::throughput::{self, grid_uniforms};
-use lightc_runtime::{Backend, Depth, Draw, Frame, Gpu, Shaders, Size, TextureSet, Topology};
+use lightc_runtime::{
+    Backend, Depth, Draw, Frame, Gpu, Layout, Shaders, Size, TextureSet, Topology,
+};
 use lightc_tests::random::{self, Rng};
 
 fn arg(name: &str, default: usize) -> usize {
@@ -55,6 +57,7 @@ fn frame(
     let pipeline = gpu
         .pipeline_for(
             shaders,
+            &Layout::lightc(lightc::abi::TRANSFORMS_SIZE, false),
             Topology::Triangles,
             Depth::Off,
             &TextureSet::none(),

@@ -12,6 +12,7 @@ mod golden;
 mod gpu;
 mod guards;
 mod half;
+mod module_form;
 mod preview;
 mod ranges;
 mod reference;

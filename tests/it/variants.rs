@@ -44,11 +44,11 @@ fn nudge(x: f64) -> f64 {
 /// A second scene for `a`: either a change the shader should not see (a
 /// dynamic value, a uniform, a field the scene's structure ignores, a
 /// value below f32's resolution) or one it should (a constant, a switch,
-/// a light more). Which it is does not matter to the check, which compares
+/// a light more, another ABI). Which it is does not matter to the check, which compares
 /// the code itself; the mix keeps both outcomes common.
 fn partner(rng: &mut Rng, a: &mut Scene) -> Scene {
     let mut b = a.clone();
-    match rng.below(10) {
+    match rng.below(11) {
         0 => {
             // The same parameter dynamic in both, with another value in b.
             let p = some_param(rng, a);
@@ -82,6 +82,11 @@ fn partner(rng: &mut Rng, a: &mut Scene) -> Scene {
             b.lights[i].diffuse = random::colour(rng);
         }
         7 => b.local_viewer = !b.local_viewer,
+        9 => {
+            // Another ABI (names, locations, slots): other code, another key.
+            let dense = rng.chance(0.5);
+            b.abi = random::abi(rng, &b, dense);
+        }
         8 => {
             if b.lights.len() < 8 {
                 b.lights.push(random::light(rng));

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use lightc::{Compiled, GlslOptions, Options, SpirvOptions, Stage};
 
-use crate::args::{CompileArgs, Target, specialize};
+use crate::args::{CompileArgs, FormArg, Target, specialize};
 use crate::error::usage;
 use crate::io;
 
@@ -22,6 +22,7 @@ pub fn run(args: CompileArgs) -> anyhow::Result<()> {
             point_size: args.point_size,
         },
         specialize: specialize(args.everything_on),
+        form: args.form.into(),
     };
     if args.out_dir.is_some() || args.specs.len() > 1 {
         return batch(&args, &options);
@@ -30,6 +31,7 @@ pub fn run(args: CompileArgs) -> anyhow::Result<()> {
         return Err(usage("--jobs applies only with --out-dir"));
     }
     let (target, stage) = target_and_stage(&args)?;
+    module_form_is_wgsl(&args, target)?;
     let compiled = io::compile(&args.specs[0], &options)?;
     let output = args.output.as_deref();
     match target {
@@ -50,6 +52,18 @@ pub fn run(args: CompileArgs) -> anyhow::Result<()> {
         }
         Target::Glsl => glsl(&compiled, &args, stage, output),
     }
+}
+
+/// The module form is WGSL functions: SPIR-V and GLSL have whole shaders
+/// only, which is bad usage, said so.
+fn module_form_is_wgsl(args: &CompileArgs, target: Target) -> anyhow::Result<()> {
+    if args.form == FormArg::Module && target != Target::Wgsl {
+        return Err(usage(
+            "the module form (--form module) is WGSL only: SPIR-V and GLSL have whole shaders \
+             only; give --target wgsl, or leave out --form",
+        ));
+    }
+    Ok(())
 }
 
 /// The target and GLSL stage: `--target` and `--stage` where given, else
@@ -123,6 +137,7 @@ fn batch(args: &CompileArgs, options: &Options) -> anyhow::Result<()> {
     let Some(target) = args.target else {
         return Err(usage("--out-dir needs --target wgsl|spirv|spirv-asm|glsl"));
     };
+    module_form_is_wgsl(args, target)?;
     if args.output.is_some() || args.stage.is_some() {
         return Err(usage(
             "--out-dir writes every file itself: leave out -o and --stage",

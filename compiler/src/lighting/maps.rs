@@ -36,8 +36,10 @@ pub(super) fn ir_sampler(sampling: &spec::Sampling) -> ir::Sampler {
     }
 }
 
-/// The texture maps a scene declares, with the bindings `abi` gives them.
-pub(super) fn declare_textures(b: &mut Builder, scene: &Scene) -> Maps {
+/// The bindings of the maps `scene` declares under its ABI
+/// (`abi::texture_layout`): what the lowering declares and what the ABI
+/// checks hold against the other resources.
+pub(crate) fn scene_texture_layout(scene: &Scene) -> crate::abi::TextureLayout {
     use crate::abi;
     let name = |slot: Slot| match slot {
         Slot::Diffuse => abi::DIFFUSE_MAP,
@@ -46,8 +48,9 @@ pub(super) fn declare_textures(b: &mut Builder, scene: &Scene) -> Maps {
         Slot::Bump => abi::BUMP_MAP,
         Slot::Environment => abi::ENVIRONMENT_MAP,
     };
-    let declared = scene.textures.samplings();
-    let interfaces: Vec<abi::MapInterface> = declared
+    let interfaces: Vec<abi::MapInterface> = scene
+        .textures
+        .samplings()
         .iter()
         .map(|(slot, sampling)| abi::MapInterface {
             name: name(*slot).to_owned(),
@@ -55,7 +58,14 @@ pub(super) fn declare_textures(b: &mut Builder, scene: &Scene) -> Maps {
             cube: *slot == Slot::Environment,
         })
         .collect();
-    let layout = abi::texture_layout(&interfaces);
+    abi::texture_layout(&interfaces, &scene.abi.textures)
+}
+
+/// The texture maps a scene declares, with the bindings `abi` gives them
+/// under the scene's ABI.
+pub(super) fn declare_textures(b: &mut Builder, scene: &Scene) -> Maps {
+    let declared = scene.textures.samplings();
+    let layout = scene_texture_layout(scene);
     for sampler in layout.samplers {
         b.sampler(sampler);
     }

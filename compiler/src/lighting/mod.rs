@@ -53,6 +53,8 @@ mod fog;
 mod guarded;
 mod lights;
 mod maps;
+
+pub(crate) use maps::scene_texture_layout;
 mod output;
 mod uber;
 

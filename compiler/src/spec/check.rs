@@ -1,4 +1,8 @@
 //! The value checks every [`Scene`] passes: OpenGL's `GL_INVALID_VALUE` rules and ours.
+//!
+//! The ABI's checks (`abi: (...)`) are in `check/abi.rs`.
+
+mod abi;
 
 use std::ops::Range;
 
@@ -65,6 +69,15 @@ pub(crate) struct Source<'a> {
 ///    (each replaces the normal), and a finite `bump_scale`. A cube map
 ///    has six square faces of one size, all images or all patterns.
 ///    (An image's size and format are checked when it is read.)
+/// 8. The ABI (`abi`, `docs/abi.md`): every name is one naga's WGSL
+///    writer keeps as written (ASCII, starting with a letter, ending with
+///    a letter, no `__`, not a WGSL keyword) and no other module-scope
+///    name of either form takes; locations, groups and bindings are in
+///    WebGPU's guaranteed limits; each attribute's format has the
+///    components the lighting reads; no two attributes the vertex stage
+///    declares share a location, and no two resources the shaders declare
+///    (the uniform block, the transforms struct, the samplers, the maps)
+///    share a group and binding.
 /// 9. Each positional light's point, `xyz / w`, and each sample point of an
 ///    area or linear light, is inside the value range in every coordinate
 ///    (computed from the values rounded to `f32`, as the shaders see them).
@@ -100,7 +113,8 @@ pub(crate) fn check_source(scene: &Scene, source: Option<&Source<'_>>) -> Result
     checker.textures(scene)?;
     checker.light_shapes(scene)?;
     checker.light_points(scene)?;
-    checker.light_directions(scene)
+    checker.light_directions(scene)?;
+    checker.abi(scene)
 }
 
 struct Checker<'a> {

@@ -396,6 +396,31 @@ impl Default for Textures {
 }
 
 impl Textures {
+    /// Whether the shaders read the texture coordinate: a diffuse,
+    /// specular, normal or bump map (an environment map alone does not).
+    pub fn uses_texcoord(&self) -> bool {
+        self.diffuse.is_some() || self.specular.is_some() || self.uses_tangent()
+    }
+
+    /// Whether the shaders read the tangent: a normal or bump map.
+    pub fn uses_tangent(&self) -> bool {
+        self.normal.is_some() || self.bump.is_some()
+    }
+
+    /// How many maps the scene has, the environment included.
+    pub fn count(&self) -> u32 {
+        [
+            self.diffuse.is_some(),
+            self.specular.is_some(),
+            self.normal.is_some(),
+            self.bump.is_some(),
+            self.environment.is_some(),
+        ]
+        .into_iter()
+        .map(u32::from)
+        .sum()
+    }
+
     /// Whether the scene has any map.
     pub fn any(&self) -> bool {
         self.diffuse.is_some()

@@ -25,7 +25,9 @@ pub use maps::{
 pub use param::{LightField, MaterialField, Param, Side};
 pub use parse::{load, parse, parse_in, read};
 pub use raw::{
-    NormalizeMode, RawFog, RawLight, RawMaterial, RawNormalize, RawRanges, RawScene, RawTextures,
+    NormalizeMode, RawAbi, RawAttribute, RawAttributes, RawEntryPoints, RawFog, RawLight,
+    RawMaterial, RawNormalize, RawRanges, RawScene, RawTextureBindings, RawTextures, RawTransforms,
+    RawUniforms,
 };
 
 /// How often the lighting equation is evaluated.
@@ -324,6 +326,8 @@ pub struct Scene {
     pub fog: Option<Fog>,
     /// The texture maps; none by default.
     pub textures: Textures,
+    /// The shader ABI (`abi: (...)`); lightc's own by default.
+    pub abi: crate::abi::Abi,
     /// How the colour is encoded on output: `Linear` (GL's, the default)
     /// or `Srgb`.
     pub output: Output,
@@ -470,6 +474,7 @@ impl Default for Scene {
             dynamic: Vec::new(),
             fog: None,
             textures: Textures::default(),
+            abi: crate::abi::Abi::default(),
             output: Output::Linear,
             ranges: Ranges::default(),
         }

@@ -9,8 +9,8 @@
 use glow::HasContext;
 
 use super::{Api, Context, GlError};
-use crate::validate::consumer::Texture;
 use crate::validate::consumer::{DepthTest, GlslPair, Job, Pass, ProgramKind, from_gl_rows};
+use crate::validate::consumer::{Locations, Texture};
 use crate::{CLEAR, Size, TRANSFORMS_BINDING, Topology};
 
 /// One vertex buffer's bytes and its two attributes: location, component
@@ -65,7 +65,13 @@ impl Context {
                 ProgramKind::Points => points,
                 ProgramKind::Triangles => triangles,
             };
-            out.push(self.pass(program, pass, !job.textures.is_empty(), objects)?);
+            out.push(self.pass(
+                program,
+                pass,
+                !job.textures.is_empty(),
+                job.locations,
+                objects,
+            )?);
         }
         Ok(out)
     }
@@ -132,7 +138,7 @@ impl Context {
             }
             gl.use_program(Some(program));
             for (unit, texture) in textures.iter().enumerate() {
-                for name in lightc::abi::glsl_texture_names(texture.binding) {
+                for name in lightc::abi::glsl_texture_names(texture.group, texture.binding) {
                     if let Some(location) = gl.get_uniform_location(program, &name) {
                         gl.uniform_1_i32(Some(&location), unit as i32);
                     }
@@ -207,6 +213,7 @@ impl Context {
         program: glow::Program,
         pass: &Pass,
         textured: bool,
+        locations: Locations,
         objects: &mut Objects,
     ) -> Result<Vec<[f32; 4]>, GlError> {
         let render = pass.render;
@@ -217,7 +224,7 @@ impl Context {
             ));
         }
         self.target(size, objects)?;
-        self.vertex_arrays(render.vertices(), render.surfaces(), objects)?;
+        self.vertex_arrays(render.vertices(), render.surfaces(), locations, objects)?;
         let gl = &self.gl;
         // SAFETY: the context is current, its framebuffer, vertex array and
         // program are bound above; every range names uploaded bytes.
@@ -357,18 +364,17 @@ impl Context {
         }
     }
 
-    /// A vertex array with the vertices (position and normal at locations
-    /// 0 and 1) and, for textured programs, the surfaces (texture
-    /// coordinate and tangent at 2 and 3), each with a 24-byte stride.
+    /// A vertex array with the vertices (position and normal) and, for
+    /// textured programs, the surfaces (texture coordinate and tangent),
+    /// each with a 24-byte stride, at the ABI's `locations` (0 to 3 by
+    /// default).
     fn vertex_arrays(
         &self,
         vertices: &[crate::Vertex],
         surfaces: &[crate::Surface],
+        locations: Locations,
         objects: &mut Objects,
     ) -> Result<(), GlError> {
-        use lightc::abi::{
-            NORMAL_LOCATION, POSITION_LOCATION, TANGENT_LOCATION, TEXCOORD_LOCATION,
-        };
         let gl = &self.gl;
         let vertex_bytes: Vec<u8> = vertices
             .iter()
@@ -388,12 +394,12 @@ impl Context {
             gl.bind_vertex_array(Some(array));
             let mut buffers: Vec<AttributeBuffer> = vec![(
                 &vertex_bytes,
-                [(POSITION_LOCATION, 3, 0), (NORMAL_LOCATION, 3, 12)],
+                [(locations.position, 3, 0), (locations.normal, 3, 12)],
             )];
             if !surfaces.is_empty() {
                 buffers.push((
                     &surface_bytes,
-                    [(TEXCOORD_LOCATION, 2, 0), (TANGENT_LOCATION, 4, 8)],
+                    [(locations.texcoord, 2, 0), (locations.tangent, 4, 8)],
                 ));
             }
             for (bytes, attributes) in buffers {

@@ -1,6 +1,7 @@
 //! Texture upload: each texture of a [`TextureSet`] checked and uploaded
-//! in its image's format with all its mip levels, each sampler created
-//! from its declaration, and the textures' bind group.
+//! in its image's format with all its mip levels, and each sampler
+//! created from its declaration, for the frame to bind in the layout's
+//! textures' group.
 //!
 //! On the GL backend, passthrough GLSL gets no sampler objects: wgpu binds
 //! GL sampler objects to texture units by reflecting its own translation
@@ -16,13 +17,16 @@ use lightc::texture::{Format, Image};
 
 use super::{Backend, Gpu, RuntimeError, TextureSet};
 
+/// The uploaded textures: each sampler's and each texture's binding, with
+/// the sampler and the view.
+pub(super) struct Uploaded {
+    pub samplers: Vec<(u32, wgpu::Sampler)>,
+    pub views: Vec<(u32, wgpu::TextureView)>,
+}
+
 impl Gpu {
-    /// Uploads the textures, creates the samplers, and binds them.
-    pub(super) fn texture_group(
-        &self,
-        layout: &wgpu::BindGroupLayout,
-        set: &TextureSet,
-    ) -> Result<wgpu::BindGroup, RuntimeError> {
+    /// Uploads the textures and creates the samplers.
+    pub(super) fn upload_textures(&self, set: &TextureSet) -> Result<Uploaded, RuntimeError> {
         check_set(set)?;
         for t in &set.textures {
             self.require_format(set.images[t.image].format())?;
@@ -53,24 +57,8 @@ impl Gpu {
             }
             views.push((t.binding, view));
         }
-        let mut entries: Vec<wgpu::BindGroupEntry> = samplers
-            .iter()
-            .map(|(binding, sampler)| wgpu::BindGroupEntry {
-                binding: *binding,
-                resource: wgpu::BindingResource::Sampler(sampler),
-            })
-            .collect();
-        entries.extend(views.iter().map(|(binding, view)| wgpu::BindGroupEntry {
-            binding: *binding,
-            resource: wgpu::BindingResource::TextureView(view),
-        }));
-        let group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("textures"),
-            layout,
-            entries: &entries,
-        });
         self.check("uploading the textures", pollster::block_on(scope.pop()))?;
-        Ok(group)
+        Ok(Uploaded { samplers, views })
     }
 
     /// The device must have the features `format` needs.

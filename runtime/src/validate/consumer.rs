@@ -169,8 +169,41 @@ pub struct Job<'a> {
     pub programs: Programs,
     /// The textures, in binding order.
     pub textures: Vec<Texture>,
+    /// The vertex attributes' locations, under the scene's ABI.
+    pub locations: Locations,
     /// The passes, in drawing order.
     pub passes: Vec<Pass<'a>>,
+}
+
+/// The vertex attributes' locations a consumer binds its buffers at (the
+/// scene's ABI; the GLSL carries them as `layout(location = N)`). The
+/// buffers hold `f32`s whatever the ABI's formats: a value of an `f16`
+/// format was rounded to `f16` when planned, so it reaches the shader the
+/// same, and a wider format's extra components (GL fills them from
+/// `(0, 0, 0, 1)`) are not read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Locations {
+    /// The position's.
+    pub position: u32,
+    /// The normal's.
+    pub normal: u32,
+    /// The texture coordinate's.
+    pub texcoord: u32,
+    /// The tangent's.
+    pub tangent: u32,
+}
+
+impl Locations {
+    /// The ABI's locations.
+    pub fn of(abi: &lightc::abi::Abi) -> Locations {
+        let a = &abi.attributes;
+        Locations {
+            position: a.position.location,
+            normal: a.normal.location,
+            texcoord: a.texcoord.location,
+            tangent: a.tangent.location,
+        }
+    }
 }
 
 /// A texture as a GL consumer uploads it (`docs/abi.md`): the
@@ -178,6 +211,9 @@ pub struct Job<'a> {
 /// sampling parameters of its map's declaration.
 #[derive(Clone, Debug)]
 pub struct Texture {
+    /// Its bind group, the ABI's textures group (the GLSL sampler's name,
+    /// `lightc::abi::glsl_texture_names`).
+    pub group: u32,
     /// Its binding (the GLSL sampler's name, `lightc::abi::glsl_texture_names`).
     pub binding: u32,
     /// A cube map (6 layers, `GL_TEXTURE_CUBE_MAP_POSITIVE_X` + layer).
@@ -205,7 +241,11 @@ pub struct TextureLevel {
 
 impl Texture {
     /// A texture set in texture-unit order (binding order), for `target`.
-    fn all(set: &crate::TextureSet, target: Target) -> Result<Vec<Texture>, ValidateError> {
+    fn all(
+        set: &crate::TextureSet,
+        group: u32,
+        target: Target,
+    ) -> Result<Vec<Texture>, ValidateError> {
         set.textures
             .iter()
             .map(|t| {
@@ -220,6 +260,7 @@ impl Texture {
                         ))
                     })?;
                 Texture::new(
+                    group,
                     t.binding,
                     &set.images[t.image],
                     t.cube,
@@ -231,6 +272,7 @@ impl Texture {
     }
 
     fn new(
+        group: u32,
         binding: u32,
         image: &Image,
         cube: bool,
@@ -274,6 +316,7 @@ impl Texture {
             }
         }
         Ok(Texture {
+            group,
             binding,
             cube,
             internal_format,
@@ -286,7 +329,21 @@ impl Texture {
 
 impl Plan {
     /// The job a consumer target draws for this plan.
+    ///
+    /// The consumers honour the scene's ABI (attribute locations, the
+    /// textures' group and bindings, the names) except transforms from a
+    /// struct of the application's: they bind one uniform buffer to every
+    /// block, which only lightc's one block can take.
     pub fn job(&self, compiled: &Compiled, target: Target) -> Result<Job<'_>, ValidateError> {
+        if compiled.abi().user_transforms().is_some() {
+            return Err(ValidateError::Setup(format!(
+                "{}: the consumers bind one uniform buffer to every block, so they cannot \
+                 draw a scene whose ABI takes the transforms from a struct of the \
+                 application's (`abi.transforms: User(...)`); validate it on the wgpu \
+                 targets (wgsl, spirv, glsl), which bind each block at its slot",
+                target.name()
+            )));
+        }
         let mut passes = Vec::new();
         for (index, render) in self.renders.iter().enumerate() {
             passes.push(Pass {
@@ -309,8 +366,10 @@ impl Plan {
             programs: Programs::new(compiled, target)?,
             textures: Texture::all(
                 &crate::TextureSet::of_program(compiled.program(), self.textures.clone()),
+                compiled.abi().textures.group,
                 target,
             )?,
+            locations: Locations::of(compiled.abi()),
             passes,
         })
     }

@@ -27,6 +27,10 @@
 //! where a comparison can go either way). The tolerance model is
 //! documented in `docs/tolerances.md`; how to run it in `docs/runtime.md`.
 //!
+//! The module form has no entry points: `module.rs` draws the same plan
+//! through a shader of its user's kind ([`UserShader`]) and holds it to
+//! the same bounds ([`validate_module`]).
+//!
 //! This file holds the targets, the devices and the entry points
 //! ([`validate`], [`validate_scene`]); `plan.rs` places the samples and
 //! states each pixel's expectation, `raster.rs` predicts what the
@@ -36,6 +40,7 @@
 //! `report.rs` holds the outcome and `samples.rs` the inputs.
 
 pub mod consumer;
+pub mod module;
 pub mod report;
 pub mod samples;
 
@@ -43,7 +48,8 @@ mod plan;
 mod raster;
 mod run;
 
-pub use plan::{Plan, PlanOptions, Probe, TARGET_WIDTH, TILE};
+pub use module::{Camera, UserChoice, UserShader, validate_module, validate_module_source};
+pub use plan::{Agreement, Plan, PlanOptions, Probe, TARGET_WIDTH, TILE};
 pub use raster::{INTERPOLATION_ULPS, interpolation_error};
 
 use crate::{Backend, Gpu, RuntimeError, Shaders, Vertex};
@@ -389,18 +395,16 @@ impl Default for ValidateOptions {
     }
 }
 
-/// Validates a scene on each target: compiles it (in both shading
-/// frequencies, when asked), plans the samples and model-views once per
-/// frequency, and runs the plans on every target (a consumer's all in one
-/// context or one browser page). One report per frequency and target,
-/// frequency by frequency, each in `targets`' order.
-pub fn validate_scene(
+/// The scenes `validate_scene` and `validate_module_scene` run, with
+/// the samples and each scene's model-views' uniforms: the scene in its
+/// own shading frequency (and the other, when asked and it has no maps),
+/// each compiled with `compile_options`.
+#[allow(clippy::type_complexity)]
+fn compiled_cases(
     scene: &lightc::Scene,
     compile_options: &lightc::Options,
     options: &ValidateOptions,
-    devices: &Devices,
-    targets: &[Target],
-) -> Result<Vec<Report>, ValidateError> {
+) -> Result<(Vec<Sample>, Vec<(Compiled, Vec<Uniforms<f64>>)>), ValidateError> {
     let mut shadings = vec![scene.shading];
     // Texture maps need per-fragment shading: a textured scene has one.
     if options.both_shadings && !scene.textures.any() {
@@ -410,7 +414,7 @@ pub fn validate_scene(
         });
     }
     let samples = samples(scene, options.samples);
-    let mut planned = Vec::with_capacity(shadings.len());
+    let mut out = Vec::with_capacity(shadings.len());
     for shading in shadings {
         let scene = lightc::Scene {
             shading,
@@ -427,6 +431,70 @@ pub fn validate_scene(
                 u
             })
             .collect();
+        out.push((compiled, uniforms));
+    }
+    Ok((samples, out))
+}
+
+/// Validates a scene's module form on each backend (WGSL on Vulkan, and
+/// through wgpu's GL backend): compiles it as a module (in both shading
+/// frequencies, when asked), and draws the plan through a generated user
+/// shader ([`UserShader::generate`] around the module's groups). One
+/// report per frequency and backend, in that order.
+pub fn validate_module_scene(
+    scene: &lightc::Scene,
+    compile_options: &lightc::Options,
+    options: &ValidateOptions,
+    devices: &Devices,
+    backends: &[Backend],
+) -> Result<Vec<Report>, ValidateError> {
+    let compile_options = lightc::Options {
+        form: lightc::abi::Form::Module,
+        ..*compile_options
+    };
+    let (samples, cases) = compiled_cases(scene, &compile_options, options)?;
+    let mut reports = Vec::new();
+    for (compiled, uniforms) in &cases {
+        let user = UserShader::generate(compiled, &UserChoice::around(compiled))?;
+        let textured = !compiled.program().textures.is_empty();
+        for &backend in backends {
+            // The module runs as WGSL on either backend: the sampler
+            // precision is that adapter's.
+            let target = match backend {
+                Backend::Vulkan => Target::Wgsl,
+                Backend::Gl => Target::Glsl,
+            };
+            let plan = Plan::new(
+                compiled,
+                &samples,
+                uniforms,
+                PlanOptions {
+                    points: true,
+                    triangles: options.triangles,
+                    limits: target_limits(textured, target, devices)?,
+                },
+            );
+            reports.push(validate_module(compiled, &plan, devices, backend, &user)?);
+        }
+    }
+    Ok(reports)
+}
+
+/// Validates a scene on each target: compiles it (in both shading
+/// frequencies, when asked), plans the samples and model-views once per
+/// frequency, and runs the plans on every target (a consumer's all in one
+/// context or one browser page). One report per frequency and target,
+/// frequency by frequency, each in `targets`' order.
+pub fn validate_scene(
+    scene: &lightc::Scene,
+    compile_options: &lightc::Options,
+    options: &ValidateOptions,
+    devices: &Devices,
+    targets: &[Target],
+) -> Result<Vec<Report>, ValidateError> {
+    let (samples, cases) = compiled_cases(scene, compile_options, options)?;
+    let mut planned = Vec::with_capacity(cases.len());
+    for (compiled, uniforms) in cases {
         // One plan per sampler precision: a textured program's bounds
         // depend on the adapter that runs it (a consumer's, on GL's rules).
         let textured = !compiled.program().textures.is_empty();

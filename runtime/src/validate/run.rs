@@ -4,13 +4,15 @@
 use super::plan::{Probe, Render};
 use super::report::Report;
 use super::{Plan, Target, ValidateError};
-use crate::{Gpu, TextureSet, Topology};
+use crate::{Depth, Draw, Gpu, Layout, Shaders, Surface, TextureSet, Topology};
 use lightc::interp::Textures;
 use lightc::{Compiled, Sample};
 
 impl Plan {
-    /// Renders every draw on `gpu` with `target`'s shaders and the plan's
-    /// textures bound, and checks every planned pixel, and that nothing
+    /// Renders every draw on `gpu` with `target`'s shaders, read through
+    /// the compiled scene's own [`Layout`] (its ABI's locations, formats
+    /// and bindings), with the plan's textures bound, and checks every
+    /// planned pixel, and that nothing
     /// else was drawn.
     pub fn run(
         &self,
@@ -63,22 +65,58 @@ impl Plan {
                 gpu.backend()
             )));
         }
+        if compiled.interface().module.is_some() {
+            return Err(ValidateError::Setup(
+                "the module form has no entry points: validate it through a shader of its \
+                 user's (`validate_module`)"
+                    .into(),
+            ));
+        }
         if target == Target::SpirV && compiled.options().spirv.flip_y {
             return Err(ValidateError::Setup(
                 "SPIR-V emitted with --spirv-flip-y is for a positive viewport height; wgpu flips with a negative one".into(),
             ));
         }
         let shaders = target.shaders(compiled)?;
+        let layout = Layout::of(compiled.interface())?;
         let mut report = Report::new(target, compiled.scene().shading);
         let textures = TextureSet::of_program(compiled.program(), textures.clone());
+        self.draw_and_check(
+            gpu,
+            &shaders,
+            &layout,
+            &|u| compiled.draw_bytes(u),
+            &textures,
+            constants,
+            &mut report,
+        )?;
+        Ok(report)
+    }
+
+    /// Draws every render with `shaders` through `layout`, each draw's
+    /// uniform bytes from `pack`, with `textures` bound and values for the
+    /// module's `override` constants, and checks every planned pixel.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn draw_and_check(
+        &self,
+        gpu: &Gpu,
+        shaders: &Shaders,
+        layout: &Layout,
+        pack: &dyn Fn(&lightc::interp::Uniforms<f64>) -> Vec<u8>,
+        textures: &TextureSet,
+        constants: &[(String, f64)],
+        report: &mut Report,
+    ) -> Result<(), ValidateError> {
+        let reads_surfaces = layout.buffers.iter().any(|b| b.reads_surfaces());
         let mut pipelines: Vec<(Topology, crate::Pipeline)> = Vec::new();
         for render in &self.renders {
             if !pipelines.iter().any(|(t, _)| *t == render.topology) {
                 let pipeline = gpu.pipeline_for(
-                    &shaders,
+                    shaders,
+                    layout,
                     render.topology,
-                    crate::Depth::Off,
-                    &textures,
+                    Depth::Off,
+                    textures,
                     constants,
                 )?;
                 pipelines.push((render.topology, pipeline));
@@ -88,20 +126,34 @@ impl Plan {
                 .find(|(t, _)| *t == render.topology)
                 .expect("built above")
                 .1;
+            let surfaces = match (reads_surfaces, render.surfaces.is_empty()) {
+                (false, _) => Vec::new(),
+                // A user shader may read a texture coordinate the scene does not.
+                (true, true) => vec![Surface::default(); render.vertices.len()],
+                (true, false) => render.surfaces.clone(),
+            };
+            let draws: Vec<Draw> = render
+                .draws
+                .iter()
+                .map(|(uniforms, range)| Draw {
+                    uniforms: pack(uniforms),
+                    range: range.clone(),
+                })
+                .collect();
             let frame = gpu.textured_frame(
                 pipeline,
                 render.size,
                 &render.vertices,
-                &render.surfaces,
+                &surfaces,
                 None,
-                &render.draws,
-                (!textures.is_empty()).then_some(&textures),
+                &draws,
+                (!textures.is_empty()).then_some(textures),
             )?;
             gpu.draw(&frame, 1)?;
             let pixels = gpu.read(&frame)?;
-            self.check(render, &pixels, &mut report);
+            self.check(render, &pixels, report);
         }
-        Ok(report)
+        Ok(())
     }
 
     /// Holds one render's pixels to the plan: each expected pixel drawn
@@ -127,8 +179,10 @@ impl Plan {
                         if !on_edge {
                             report.missing(describe(&e.probe, &self.samples, e.uniforms));
                         }
+                        report.values.push(None);
                         continue;
                     }
+                    report.values.push(Some(rgba));
                     let point = match e.probe {
                         Probe::Point { sample } => Some((e.uniforms, sample)),
                         Probe::Fragment { .. } => None,

@@ -5,7 +5,7 @@
 
 use std::fmt::Write as _;
 
-use crate::validate::consumer::{DepthTest, Job};
+use crate::validate::consumer::{DepthTest, Job, Locations};
 use crate::{CLEAR, TRANSFORMS_BINDING, Topology};
 
 /// The runner script.
@@ -19,13 +19,14 @@ pub(super) fn page(jobs: &[Job]) -> String {
     json.push_str(",\"clear\":[");
     json.push_str(&numbers(&CLEAR));
     json.push_str("],\"locations\":{");
+    // One page draws one scene's jobs (its frequencies), under one ABI.
+    let locations = jobs
+        .first()
+        .map_or(Locations::of(&lightc::abi::Abi::default()), |j| j.locations);
     let _ = write!(
         json,
         "\"position\":{},\"normal\":{},\"texcoord\":{},\"tangent\":{}",
-        lightc::abi::POSITION_LOCATION,
-        lightc::abi::NORMAL_LOCATION,
-        lightc::abi::TEXCOORD_LOCATION,
-        lightc::abi::TANGENT_LOCATION
+        locations.position, locations.normal, locations.texcoord, locations.tangent
     );
     json.push_str("},\"jobs\":[");
     for (k, job) in jobs.iter().enumerate() {
@@ -61,7 +62,7 @@ fn job_json(json: &mut String, job: &Job) {
         if i > 0 {
             json.push(',');
         }
-        let names: Vec<String> = lightc::abi::glsl_texture_names(t.binding)
+        let names: Vec<String> = lightc::abi::glsl_texture_names(t.group, t.binding)
             .iter()
             .map(|n| string(n))
             .collect();
