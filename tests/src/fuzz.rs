@@ -206,9 +206,9 @@ fn within_ranges(
     inside(ranges.eye_distance, distance)
         && inside(ranges.eye_depth, -eye[2])
         && inside(slack(ranges.normal_length), length)
-        && ranges.position.is_none_or(|[lo, hi]| {
-            (0..3).all(|k| lo[k] <= position[k] && position[k] <= hi[k])
-        })
+        && ranges
+            .position
+            .is_none_or(|[lo, hi]| (0..3).all(|k| lo[k] <= position[k] && position[k] <= hi[k]))
 }
 
 /// No node's value is NaN and the colour is finite at each sample, in f32
