@@ -146,6 +146,15 @@ impl TextureSet {
         }
     }
 
+    /// The sampler state texture `t` is sampled with: its sampler's
+    /// declaration, `None` when the set holds no sampler at that binding.
+    pub fn sampler_of(&self, t: &TextureBinding) -> Option<&lightc::ir::Sampler> {
+        self.samplers
+            .iter()
+            .find(|s| s.binding == t.sampler_binding)
+            .map(|s| &s.sampler)
+    }
+
     /// Whether it binds nothing.
     pub fn is_empty(&self) -> bool {
         self.textures.is_empty()

@@ -464,11 +464,7 @@ fn texture_entries(set: &TextureSet) -> Result<Vec<Entry>, RuntimeError> {
         })
         .collect();
     for t in &set.textures {
-        let filtering = set
-            .samplers
-            .iter()
-            .find(|s| s.binding == t.sampler_binding)
-            .is_some_and(|s| s.sampler.filters());
+        let filtering = set.sampler_of(t).is_some_and(|s| s.filters());
         entries.push(Entry::Texture {
             binding: t.binding,
             cube: t.cube,

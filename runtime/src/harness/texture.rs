@@ -47,12 +47,9 @@ impl Gpu {
             let image = &set.images[t.image];
             let (texture, view) = self.upload(image, t.cube);
             if self.backend == Backend::Gl {
-                let sampler = &set
-                    .samplers
-                    .iter()
-                    .find(|s| s.binding == t.sampler_binding)
-                    .expect("checked: every texture's sampler is in the set")
-                    .sampler;
+                let sampler = set
+                    .sampler_of(t)
+                    .expect("checked: every texture's sampler is in the set");
                 self.set_gl_sampling(&texture, sampler);
             }
             views.push((t.binding, view));
@@ -276,7 +273,7 @@ fn check_set(set: &TextureSet) -> Result<(), RuntimeError> {
                 set.images.len()
             )));
         };
-        let Some(sampler) = set.samplers.iter().find(|s| s.binding == t.sampler_binding) else {
+        let Some(sampler) = set.sampler_of(t) else {
             return Err(RuntimeError::Mismatch(format!(
                 "texture at binding {} names no sampler of the set (binding {})",
                 t.binding, t.sampler_binding
@@ -297,7 +294,7 @@ fn check_set(set: &TextureSet) -> Result<(), RuntimeError> {
                 if t.cube { "6 square layers" } else { "1 layer" }
             )));
         }
-        if sampler.sampler.filters() && !image.format().filterable() {
+        if sampler.filters() && !image.format().filterable() {
             return Err(RuntimeError::Mismatch(format!(
                 "texture at binding {} is {}, which its filtering sampler cannot read",
                 t.binding,

@@ -249,22 +249,18 @@ impl Texture {
         set.textures
             .iter()
             .map(|t| {
-                let sampler = set
-                    .samplers
-                    .iter()
-                    .find(|s| s.binding == t.sampler_binding)
-                    .ok_or_else(|| {
-                        ValidateError::Setup(format!(
-                            "texture {} names sampler {}, which is not in the set",
-                            t.binding, t.sampler_binding
-                        ))
-                    })?;
+                let sampler = set.sampler_of(t).ok_or_else(|| {
+                    ValidateError::Setup(format!(
+                        "texture {} names sampler {}, which is not in the set",
+                        t.binding, t.sampler_binding
+                    ))
+                })?;
                 Texture::new(
                     group,
                     t.binding,
                     &set.images[t.image],
                     t.cube,
-                    &sampler.sampler,
+                    sampler,
                     target,
                 )
             })
