@@ -340,6 +340,8 @@ impl Writer {
                     Unary::Normalize => 5,
                     Unary::Length => 6,
                     Unary::Floor => 7,
+                    Unary::BinadeScale => 8,
+                    Unary::Binade => 9,
                 });
                 self.handle(h);
             }

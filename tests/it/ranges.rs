@@ -4,7 +4,7 @@
 //! that a scene declaring nothing compiles as it always did.
 
 use lightc::interp::{self, Env, Uniforms, bounds};
-use lightc::ir::{Binary, Expr, Program, Unary};
+use lightc::ir::{Expr, Program, Unary};
 use lightc::spec::Ranges;
 use lightc::{Face, Options, Precision, Sample, Scene, reference};
 use lightc_tests::random::{self, Rng};
@@ -306,7 +306,13 @@ fn the_rescale_factor_reads_the_normal_matrix_column() {
     // normalisation's alone.
     let p = compile(&both);
     assert_eq!(columns(p.program()), 0);
-    assert!(count(p.program(), |e| matches!(e, Expr::Binary(Binary::Div, ..))) > 0);
+    // The normalisation is the overflow-safe one, scaled by a power of two.
+    assert!(
+        count(p.program(), |e| matches!(
+            e,
+            Expr::Unary(Unary::BinadeScale, _)
+        )) > 0
+    );
 }
 
 /// The benches' scenes with their declared ranges, in `Exact` and `Fast`,

@@ -30,7 +30,7 @@ mod verify;
 
 pub use builder::Builder;
 pub use round::{F16_MAX, down16, fits, nearest16, up16};
-pub use semantics::apply;
+pub use semantics::{apply, binade, binade_scale};
 pub use value::{Real, Value};
 pub use verify::VerifyError;
 
@@ -492,6 +492,21 @@ pub enum Unary {
     Length,
     /// `floor(x)`, component-wise: exact.
     Floor,
+    /// The power of two `2⁻ᵉ` with `2ᵉ ≤ |x| < 2ᵉ⁺¹`, which scales `|x|`
+    /// into [1, 2), component-wise and exactly: f32's
+    /// `bitcast<f32>(0x7F000000 − (bitcast<u32>(x) & 0x7F800000))`, so
+    /// `2¹²⁷` for 0 and for subnormal `x` (whether or not a GPU flushes
+    /// them), and 0 for `|x| ≥ 2¹²⁷` (beyond the value range,
+    /// [`fits`]). `f32` only. Overflow-safe normalisation scales by it
+    /// (`lighting::guarded`): a product by a power of two rounds nothing,
+    /// and costs two integer operations where `1 / m` costs a division.
+    BinadeScale,
+    /// The power of two `2ᵉ` with `2ᵉ ≤ |x| < 2ᵉ⁺¹`, component-wise and
+    /// exactly: f32's `bitcast<f32>(bitcast<u32>(x) & 0x7F800000)`, so 0
+    /// for 0 and for subnormal `x`. `f32` only. `1 / BinadeScale(x)` for
+    /// every normal `x` below `2¹²⁷`: the length of a vector scaled by
+    /// [`Unary::BinadeScale`] is rescaled by it.
+    Binade,
 }
 
 /// Two-operand operations.

@@ -69,6 +69,8 @@ fn op_name(expr: &Expr) -> String {
             Unary::Exp2 => "exp2",
             Unary::Length => "length",
             Unary::Floor => "floor",
+            Unary::BinadeScale => "binade_scale",
+            Unary::Binade => "binade",
         }
         .into(),
         Expr::Binary(op, _, _) => match op {

@@ -71,6 +71,11 @@ pub fn apply<R: Real>(expr: &Expr, ty: Type, args: &[&Value<R>]) -> Value<R> {
                 Unary::Exp2 => Float(v.map(|x| q(R::exp2(x))), n as u8),
                 // Exact in every precision: the integer below is representable.
                 Unary::Floor => Float(v.map(|x| q(R::of(x.to_f64().floor()))), n as u8),
+                // Exact: a power of two from the bits of `x` as f32 (the
+                // reference's wider `x` rounds to f32 first, which may move
+                // it by one binade: the scale stays a power of two).
+                Unary::BinadeScale => Float(v.map(|x| R::of(binade_scale(x.to_f64()))), n as u8),
+                Unary::Binade => Float(v.map(|x| R::of(binade(x.to_f64()))), n as u8),
                 Unary::Length => Float(
                     [
                         q(R::sqrt(dot(&v[..n], &v[..n], q))),
@@ -162,5 +167,64 @@ fn binary<R: Real>(op: Binary, ty: Type, q: fn(R) -> R, a: &Value<R>, b: &Value<
         Binary::Greater => Bool(x[0] > y[0]),
         Binary::GreaterEqual => Bool(x[0] >= y[0]),
         Binary::Equal => Bool(x[0] == y[0]),
+    }
+}
+
+/// [`Unary::BinadeScale`] of `x` rounded to f32, as the GPU computes it
+/// (a magnitude beyond f32's is taken as f32's largest, so the function is
+/// monotone over every `f64`: interval bounds use it too).
+pub fn binade_scale(x: f64) -> f64 {
+    let bits = (x.abs().min(f64::from(f32::MAX)) as f32).to_bits();
+    f64::from(f32::from_bits(
+        0x7F00_0000u32.wrapping_sub(bits & 0x7F80_0000),
+    ))
+}
+
+/// [`Unary::Binade`] of `x` rounded to f32, as the GPU computes it (a
+/// magnitude beyond f32's taken as f32's largest, as in [`binade_scale`]).
+pub fn binade(x: f64) -> f64 {
+    let bits = (x.abs().min(f64::from(f32::MAX)) as f32).to_bits();
+    f64::from(f32::from_bits(bits & 0x7F80_0000))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{binade, binade_scale};
+
+    const TWO_127: f64 = 1.7014118346046923e38;
+    const SUBNORMAL: f64 = 1e-40;
+
+    #[test]
+    fn binade_scale_brings_every_normal_magnitude_into_one_to_two() {
+        for x in [
+            1.0,
+            1.5,
+            1.999_999_9,
+            2.0,
+            3.0,
+            1e-30,
+            1.2e-38,
+            1e30,
+            1.0e38,
+            -5.0,
+        ] {
+            let s = binade_scale(x);
+            assert!((1.0..2.0).contains(&(x.abs() * s)), "{x} * {s}");
+            assert_eq!(s.log2().fract(), 0.0, "{s} is a power of two");
+            assert_eq!(binade(x) * s, 1.0, "binade({x}) = 1 / {s}");
+        }
+    }
+
+    #[test]
+    fn binade_scale_ends() {
+        assert_eq!(binade_scale(0.0), TWO_127);
+        assert_eq!(binade_scale(SUBNORMAL), TWO_127);
+        assert_eq!(binade(0.0), 0.0);
+        assert_eq!(binade(SUBNORMAL), 0.0);
+        // Beyond the value range: 0, never a wrapped or negative scale.
+        assert_eq!(binade_scale(TWO_127), 0.0);
+        assert_eq!(binade_scale(f64::from(f32::MAX)), 0.0);
+        assert_eq!(binade_scale(1e300), 0.0);
+        assert_eq!(binade(1e300), TWO_127);
     }
 }

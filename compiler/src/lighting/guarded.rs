@@ -315,19 +315,20 @@ pub(super) fn fast_normalize(b: &mut Builder, v: Handle) -> Handle {
 }
 
 /// `v / |v|` (0 for `v = 0`) and `|v|`, computed without overflow or
-/// underflow, from the scaled `u = v · (1 / m)` ([`scaled`]): the unit
-/// vector is `u · inverseSqrt(max(u·u, 2⁻¹²⁶))` (`u·u` is in [1, 3], or 0
-/// for `v = 0`, which the floor turns into 0) and the length `m · √(u·u)`
-/// (exactly 0 for `v = 0`).
+/// underflow, from the scaled `u = v · 2⁻ᵉ` ([`scaled`]): the unit
+/// vector is `u · inverseSqrt(max(u·u, 2⁻¹²⁶))` (`u·u` is in [1, 12), or 0
+/// for `v = 0`, which the floor turns into 0) and the length
+/// `(u·u) · inverseSqrt(u·u) · 2ᵉ` ([`Unary::Binade`]; exactly 0 for
+/// `v = 0`).
 ///
 /// The scaling keeps `u·u` away from both ends of f32, so the direction is
-/// exact to rounding for every `|v|` up to 2¹²⁶ (beyond, `1 / m` is below
-/// f32's normals and a GPU may flush it: the direction is then 0, as the
-/// specs' division allows for `v / m` too). One reciprocal and three
-/// products cost less than three divisions on every target.
+/// exact to rounding for every `|v|` below 2¹²⁷, and the scalings round
+/// nothing. Where the largest component is subnormal, `u` is `v · 2¹²⁷`
+/// (the direction is exact, or 0 where a GPU flushes `v`) and the length
+/// 0, as flushing allows; beyond 2¹²⁷, outside the value range, both are 0.
 fn safe_normalize_with_length(b: &mut Builder, v: Handle) -> (Handle, Handle) {
     let (u, m) = scaled(b, v);
-    // `u·u` is in [1, 3] or 0, so `(u·u) · inverseSqrt(…)` cannot be the
+    // `u·u` is in [1, 12) or 0, so `(u·u) · inverseSqrt(…)` cannot be the
     // `∞ · 0` that the unscaled Fast form must avoid: one product, not
     // `sqrt(min(…))`.
     let squared = b.dot(u, u);
@@ -336,12 +337,20 @@ fn safe_normalize_with_length(b: &mut Builder, v: Handle) -> (Handle, Handle) {
     let inverse = b.unary(Unary::InverseSqrt, squared_floored);
     let unit = b.mul(u, inverse);
     let length = b.mul(squared, inverse);
-    (unit, b.mul(m, length))
+    let binade = b.unary(Unary::Binade, m);
+    (unit, b.mul(length, binade))
 }
 
-/// `u = v · (1 / max(m, 2⁻¹²⁶))` with `m` the largest `|component|`, so
-/// that `1 ≤ |u| ≤ √3` (to rounding) and `u·u` can neither overflow nor
-/// underflow, or `u = 0` for `v = 0`. Returns `u` and `m`.
+/// `u = v · 2⁻ᵉ` with `m` the largest `|component|` and `2ᵉ ≤ m < 2ᵉ⁺¹`
+/// ([`Unary::BinadeScale`]), so that `1 ≤ |u| < 2√3` and `u·u` can
+/// neither overflow nor underflow, or `u = 0` for `v = 0`. Returns `u`
+/// and `m`.
+///
+/// The scale is a power of two, so `u` is `v` to the bit, shifted in
+/// exponent; it costs an `and` and an integer subtraction where
+/// `1 / max(m, 2⁻¹²⁶)` cost a `max` and a division. For subnormal `m`
+/// it is `2¹²⁷` (`u` then below 2, or 0 where a GPU flushes `v`), and for
+/// `m ≥ 2¹²⁷`, outside the value range, 0.
 fn scaled(b: &mut Builder, v: Handle) -> (Handle, Handle) {
     let a = b.unary(Unary::Abs, v);
     let ax = b.swizzle(a, &[0]);
@@ -349,9 +358,6 @@ fn scaled(b: &mut Builder, v: Handle) -> (Handle, Handle) {
     let az = b.swizzle(a, &[2]);
     let m = b.max(ax, ay);
     let m = b.max(m, az);
-    let floor = b.scalar(MIN_SQUARED_LENGTH);
-    let one = b.scalar(1.0);
-    let divisor = b.max(m, floor);
-    let reciprocal = b.div(one, divisor);
-    (b.mul(v, reciprocal), m)
+    let scale = b.unary(Unary::BinadeScale, m);
+    (b.mul(v, scale), m)
 }

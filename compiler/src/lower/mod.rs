@@ -654,6 +654,47 @@ impl<'a> FunctionLowerer<'a> {
         })
     }
 
+    /// [`Unary::Binade`], `bitcast<f32>(bitcast<u32>(x) & 0x7F800000u)`,
+    /// or with `inverse` [`Unary::BinadeScale`], `bitcast<f32>(0x7F000000u
+    /// − (bitcast<u32>(x) & 0x7F800000u))`; the literals splat to `width`.
+    fn binade(&mut self, x: Handle<Expression>, width: usize, inverse: bool) -> Handle<Expression> {
+        let uint = |this: &mut Self, k: u32| {
+            let k = this.pre_emitted(Expression::Literal(Literal::U32(k)));
+            if width > 1 {
+                this.emitted(Expression::Splat {
+                    size: vector_size(width),
+                    value: k,
+                })
+            } else {
+                k
+            }
+        };
+        let exponent_mask = uint(self, 0x7F80_0000);
+        let scale_base = inverse.then(|| uint(self, 0x7F00_0000));
+        let bits = self.emitted(Expression::As {
+            expr: x,
+            kind: naga::ScalarKind::Uint,
+            convert: None,
+        });
+        let mut out = self.emitted(Expression::Binary {
+            op: naga::BinaryOperator::And,
+            left: bits,
+            right: exponent_mask,
+        });
+        if let Some(base) = scale_base {
+            out = self.emitted(Expression::Binary {
+                op: naga::BinaryOperator::Subtract,
+                left: base,
+                right: out,
+            });
+        }
+        self.emitted(Expression::As {
+            expr: out,
+            kind: naga::ScalarKind::Float,
+            convert: None,
+        })
+    }
+
     fn literal(&mut self, c: Const) -> Handle<Expression> {
         // An f16 literal is the f64 value rounded to f16 directly (not
         // through f32), as the interpreter's `Real::of_half` rounds it;
@@ -796,9 +837,15 @@ impl<'a> FunctionLowerer<'a> {
                     index: u32::from(k),
                 })
             }
+            Expr::Unary(op @ (Unary::BinadeScale | Unary::Binade), x) => {
+                let arg = v(x);
+                let width = self.program.node(x).ty.width().unwrap_or(1) as usize;
+                self.binade(arg, width, op == Unary::BinadeScale)
+            }
             Expr::Unary(op, x) => {
                 let arg = v(x);
                 let fun = match op {
+                    Unary::BinadeScale | Unary::Binade => unreachable!("lowered above"),
                     Unary::Neg => {
                         return self.emitted(Expression::Unary {
                             op: naga::UnaryOperator::Negate,

@@ -19,22 +19,22 @@ void main() {
     vec3 varying0_ = _vs2fs_location0;
     vec3 varying1_ = _vs2fs_location1;
     vec3 _e3 = abs(varying1_);
-    vec3 _e12 = (varying1_ * (1.0 / max(max(max(_e3.x, _e3.y), _e3.z), 1.1754944e-38)));
-    vec3 _e16 = (_e12 * inversesqrt(max(dot(_e12, _e12), 1.1754944e-38)));
-    vec3 _e17 = abs(varying0_);
-    vec3 _e25 = (varying0_ * (1.0 / max(max(max(_e17.x, _e17.y), _e17.z), 1.1754944e-38)));
-    vec3 _e29 = (_e25 * inversesqrt(max(dot(_e25, _e25), 1.1754944e-38)));
-    vec4 _e37 = texture(_group_1_binding_1_fs, vec3((_e29 - ((2.0 * dot(_e29, _e16)) * _e16))));
-    vec3 _e46 = vec3(0.0);
-    vec3 _e58 = (vec3(2.0, 2.0, 3.0) - varying0_);
-    vec3 _e59 = abs(_e58);
-    vec3 _e67 = (_e58 * (1.0 / max(max(max(_e59.x, _e59.y), _e59.z), 1.1754944e-38)));
-    vec3 _e71 = (_e67 * inversesqrt(max(dot(_e67, _e67), 1.1754944e-38)));
-    float _e73 = max(dot(_e16, _e71), 0.0);
-    vec3 _e75 = vec3(1.0);
-    vec3 _e77 = (_e71 + vec3(0.0, 0.0, 1.0));
-    vec4 _e91 = vec4(clamp((vec3(0.02) + ((_e73 * vec3(0.35, 0.35, 0.4)) + (((_e73 > 0.0) ? pow(max((dot(_e16, _e77) * inversesqrt(max(dot(_e77, _e77), 1.1754944e-38))), 1.1754944e-38), 48.0) : 0.0) * vec3(0.6)))), _e46, _e75), 1.0);
-    _fs2p_location0 = vec4(clamp((_e91.xyz + (vec3(0.5) * _e37.xyz)), _e46, _e75), _e91.w);
+    vec3 _e15 = (varying1_ * uintBitsToFloat((2130706432u - (floatBitsToUint(max(max(_e3.x, _e3.y), _e3.z)) & 2139095040u))));
+    vec3 _e20 = (_e15 * inversesqrt(max(dot(_e15, _e15), 1.1754944e-38)));
+    vec3 _e21 = abs(varying0_);
+    vec3 _e33 = (varying0_ * uintBitsToFloat((2130706432u - (floatBitsToUint(max(max(_e21.x, _e21.y), _e21.z)) & 2139095040u))));
+    vec3 _e37 = (_e33 * inversesqrt(max(dot(_e33, _e33), 1.1754944e-38)));
+    vec4 _e45 = texture(_group_1_binding_1_fs, vec3((_e37 - ((2.0 * dot(_e37, _e20)) * _e20))));
+    vec3 _e54 = vec3(0.0);
+    vec3 _e66 = (vec3(2.0, 2.0, 3.0) - varying0_);
+    vec3 _e67 = abs(_e66);
+    vec3 _e79 = (_e66 * uintBitsToFloat((2130706432u - (floatBitsToUint(max(max(_e67.x, _e67.y), _e67.z)) & 2139095040u))));
+    vec3 _e83 = (_e79 * inversesqrt(max(dot(_e79, _e79), 1.1754944e-38)));
+    float _e85 = max(dot(_e20, _e83), 0.0);
+    vec3 _e87 = vec3(1.0);
+    vec3 _e89 = (_e83 + vec3(0.0, 0.0, 1.0));
+    vec4 _e103 = vec4(clamp((vec3(0.02) + ((_e85 * vec3(0.35, 0.35, 0.4)) + (((_e85 > 0.0) ? pow(max((dot(_e20, _e89) * inversesqrt(max(dot(_e89, _e89), 1.1754944e-38))), 1.1754944e-38), 48.0) : 0.0) * vec3(0.6)))), _e54, _e87), 1.0);
+    _fs2p_location0 = vec4(clamp((_e103.xyz + (vec3(0.5) * _e45.xyz)), _e54, _e87), _e103.w);
     return;
 }
 

@@ -18,11 +18,11 @@ void main() {
     vec3 varying1_ = _vs2fs_location1;
     vec3 _e5 = abs(varying1_);
     float _e10 = max(max(_e5.x, _e5.y), _e5.z);
-    vec3 _e13 = (varying1_ * (1.0 / max(_e10, 1.1754944e-38)));
-    float _e14 = dot(_e13, _e13);
-    float _e22 = (min((_e10 * (_e14 * inversesqrt(max(_e14, 1.1754944e-38)))), 3.4028235e38) * 0.3);
-    vec3 _e29 = vec3(0.9);
-    _fs2p_location0 = vec4((_e29 + ((varying0_.xyz - _e29) * clamp(exp2(((_e22 * _e22) * -1.442695)), 0.0, 1.0))), varying0_.w);
+    vec3 _e17 = (varying1_ * uintBitsToFloat((2130706432u - (floatBitsToUint(_e10) & 2139095040u))));
+    float _e18 = dot(_e17, _e17);
+    float _e30 = (min(((_e18 * inversesqrt(max(_e18, 1.1754944e-38))) * uintBitsToFloat((floatBitsToUint(_e10) & 2139095040u))), 3.4028235e38) * 0.3);
+    vec3 _e37 = vec3(0.9);
+    _fs2p_location0 = vec4((_e37 + ((varying0_.xyz - _e37) * clamp(exp2(((_e30 * _e30) * -1.442695)), 0.0, 1.0))), varying0_.w);
     return;
 }
 

@@ -17,11 +17,11 @@ void main() {
     vec3 varying0_ = _vs2fs_location0;
     vec3 varying1_ = _vs2fs_location1;
     vec3 _e3 = abs(varying1_);
-    vec3 _e12 = (varying1_ * (1.0 / max(max(max(_e3.x, _e3.y), _e3.z), 1.1754944e-38)));
-    vec3 _e30 = (vec3(2.5, 1.5, -1.5) - varying0_);
-    vec3 _e31 = abs(_e30);
-    vec3 _e39 = (_e30 * (1.0 / max(max(max(_e31.x, _e31.y), _e31.z), 1.1754944e-38)));
-    _fs2p_location0 = vec4(clamp((vec3(0.005) + (max(dot((_e12 * inversesqrt(max(dot(_e12, _e12), 1.1754944e-38))), (_e39 * inversesqrt(max(dot(_e39, _e39), 1.1754944e-38)))), 0.0) * vec3(0.85, 0.85, 0.8))), vec3(0.0), vec3(1.0)), 1.0);
+    vec3 _e15 = (varying1_ * uintBitsToFloat((2130706432u - (floatBitsToUint(max(max(_e3.x, _e3.y), _e3.z)) & 2139095040u))));
+    vec3 _e34 = (vec3(2.5, 1.5, -1.5) - varying0_);
+    vec3 _e35 = abs(_e34);
+    vec3 _e47 = (_e34 * uintBitsToFloat((2130706432u - (floatBitsToUint(max(max(_e35.x, _e35.y), _e35.z)) & 2139095040u))));
+    _fs2p_location0 = vec4(clamp((vec3(0.005) + (max(dot((_e15 * inversesqrt(max(dot(_e15, _e15), 1.1754944e-38))), (_e47 * inversesqrt(max(dot(_e47, _e47), 1.1754944e-38)))), 0.0) * vec3(0.85, 0.85, 0.8))), vec3(0.0), vec3(1.0)), 1.0);
     return;
 }
 

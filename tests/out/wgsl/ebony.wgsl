@@ -23,8 +23,8 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
 @fragment 
 fn fs_main(@location(0) varying0_: vec3<f32>) -> @location(0) vec4<f32> {
     let _e2 = abs(varying0_);
-    let _e11 = (varying0_ * (1f / max(max(max(_e2.x, _e2.y), _e2.z), 0.000000000000000000000000000000000000011754944f)));
-    let _e15 = (_e11 * inverseSqrt(max(dot(_e11, _e11), 0.000000000000000000000000000000000000011754944f)));
-    let _e29 = max(dot(_e15, vec3<f32>(0.33333334f, 0.6666667f, 0.6666667f)), 0f);
-    return vec4<f32>(clamp(((_e29 * vec3(0.01f)) + (select(0f, pow(max((dot(_e15, vec3<f32>(0.33333334f, 0.6666667f, 1.6666666f)) * 0.5477226f), 0.000000000000000000000000000000000000011754944f), 32f), (_e29 > 0f)) * vec3(0.5f))), vec3(0f), vec3(1f)), 1f);
+    let _e14 = (varying0_ * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e2.x, _e2.y), _e2.z)) & 2139095040u))));
+    let _e19 = (_e14 * inverseSqrt(max(dot(_e14, _e14), 0.000000000000000000000000000000000000011754944f)));
+    let _e33 = max(dot(_e19, vec3<f32>(0.33333334f, 0.6666667f, 0.6666667f)), 0f);
+    return vec4<f32>(clamp(((_e33 * vec3(0.01f)) + (select(0f, pow(max((dot(_e19, vec3<f32>(0.33333334f, 0.6666667f, 1.6666666f)) * 0.5477226f), 0.000000000000000000000000000000000000011754944f), 32f), (_e33 > 0f)) * vec3(0.5f))), vec3(0f), vec3(1f)), 1f);
 }

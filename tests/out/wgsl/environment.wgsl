@@ -29,20 +29,20 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
 @fragment 
 fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>) -> @location(0) vec4<f32> {
     let _e3 = abs(varying1_);
-    let _e12 = (varying1_ * (1f / max(max(max(_e3.x, _e3.y), _e3.z), 0.000000000000000000000000000000000000011754944f)));
-    let _e16 = (_e12 * inverseSqrt(max(dot(_e12, _e12), 0.000000000000000000000000000000000000011754944f)));
-    let _e17 = abs(varying0_);
-    let _e25 = (varying0_ * (1f / max(max(max(_e17.x, _e17.y), _e17.z), 0.000000000000000000000000000000000000011754944f)));
-    let _e29 = (_e25 * inverseSqrt(max(dot(_e25, _e25), 0.000000000000000000000000000000000000011754944f)));
-    let _e37 = textureSample(environment_map, texture_sampler, (_e29 - ((2f * dot(_e29, _e16)) * _e16)));
-    let _e46 = vec3(0f);
-    let _e58 = (vec3<f32>(2f, 2f, 3f) - varying0_);
-    let _e59 = abs(_e58);
-    let _e67 = (_e58 * (1f / max(max(max(_e59.x, _e59.y), _e59.z), 0.000000000000000000000000000000000000011754944f)));
-    let _e71 = (_e67 * inverseSqrt(max(dot(_e67, _e67), 0.000000000000000000000000000000000000011754944f)));
-    let _e73 = max(dot(_e16, _e71), 0f);
-    let _e75 = vec3(1f);
-    let _e77 = (_e71 + vec3<f32>(0f, 0f, 1f));
-    let _e91 = vec4<f32>(clamp((vec3(0.02f) + ((_e73 * vec3<f32>(0.35f, 0.35f, 0.4f)) + (select(0f, pow(max((dot(_e16, _e77) * inverseSqrt(max(dot(_e77, _e77), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 48f), (_e73 > 0f)) * vec3(0.6f)))), _e46, _e75), 1f);
-    return vec4<f32>(clamp((_e91.xyz + (vec3(0.5f) * _e37.xyz)), _e46, _e75), _e91.w);
+    let _e15 = (varying1_ * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e3.x, _e3.y), _e3.z)) & 2139095040u))));
+    let _e20 = (_e15 * inverseSqrt(max(dot(_e15, _e15), 0.000000000000000000000000000000000000011754944f)));
+    let _e21 = abs(varying0_);
+    let _e33 = (varying0_ * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e21.x, _e21.y), _e21.z)) & 2139095040u))));
+    let _e37 = (_e33 * inverseSqrt(max(dot(_e33, _e33), 0.000000000000000000000000000000000000011754944f)));
+    let _e45 = textureSample(environment_map, texture_sampler, (_e37 - ((2f * dot(_e37, _e20)) * _e20)));
+    let _e54 = vec3(0f);
+    let _e66 = (vec3<f32>(2f, 2f, 3f) - varying0_);
+    let _e67 = abs(_e66);
+    let _e79 = (_e66 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e67.x, _e67.y), _e67.z)) & 2139095040u))));
+    let _e83 = (_e79 * inverseSqrt(max(dot(_e79, _e79), 0.000000000000000000000000000000000000011754944f)));
+    let _e85 = max(dot(_e20, _e83), 0f);
+    let _e87 = vec3(1f);
+    let _e89 = (_e83 + vec3<f32>(0f, 0f, 1f));
+    let _e103 = vec4<f32>(clamp((vec3(0.02f) + ((_e85 * vec3<f32>(0.35f, 0.35f, 0.4f)) + (select(0f, pow(max((dot(_e20, _e89) * inverseSqrt(max(dot(_e89, _e89), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 48f), (_e85 > 0f)) * vec3(0.6f)))), _e54, _e87), 1f);
+    return vec4<f32>(clamp((_e103.xyz + (vec3(0.5f) * _e45.xyz)), _e54, _e87), _e103.w);
 }

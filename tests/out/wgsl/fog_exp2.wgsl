@@ -28,9 +28,9 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
 fn fs_main(@location(0) varying0_: vec4<f32>, @location(1) varying1_: vec3<f32>) -> @location(0) vec4<f32> {
     let _e5 = abs(varying1_);
     let _e10 = max(max(_e5.x, _e5.y), _e5.z);
-    let _e13 = (varying1_ * (1f / max(_e10, 0.000000000000000000000000000000000000011754944f)));
-    let _e14 = dot(_e13, _e13);
-    let _e22 = (min((_e10 * (_e14 * inverseSqrt(max(_e14, 0.000000000000000000000000000000000000011754944f)))), 340282350000000000000000000000000000000f) * 0.3f);
-    let _e29 = vec3(0.9f);
-    return vec4<f32>((_e29 + ((varying0_.xyz - _e29) * clamp(exp2(((_e22 * _e22) * -1.442695f)), 0f, 1f))), varying0_.w);
+    let _e17 = (varying1_ * bitcast<f32>((2130706432u - (bitcast<u32>(_e10) & 2139095040u))));
+    let _e18 = dot(_e17, _e17);
+    let _e30 = (min(((_e18 * inverseSqrt(max(_e18, 0.000000000000000000000000000000000000011754944f))) * bitcast<f32>((bitcast<u32>(_e10) & 2139095040u))), 340282350000000000000000000000000000000f) * 0.3f);
+    let _e37 = vec3(0.9f);
+    return vec4<f32>((_e37 + ((varying0_.xyz - _e37) * clamp(exp2(((_e30 * _e30) * -1.442695f)), 0f, 1f))), varying0_.w);
 }

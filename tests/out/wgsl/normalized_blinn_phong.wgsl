@@ -25,16 +25,16 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
 @fragment 
 fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>) -> @location(0) vec4<f32> {
     let _e3 = abs(varying1_);
-    let _e12 = (varying1_ * (1f / max(max(max(_e3.x, _e3.y), _e3.z), 0.000000000000000000000000000000000000011754944f)));
-    let _e16 = (_e12 * inverseSqrt(max(dot(_e12, _e12), 0.000000000000000000000000000000000000011754944f)));
-    let _e31 = -(varying0_);
-    let _e32 = abs(_e31);
-    let _e40 = (_e31 * (1f / max(max(max(_e32.x, _e32.y), _e32.z), 0.000000000000000000000000000000000000011754944f)));
-    let _e49 = (vec3<f32>(2f, 3f, 4f) - varying0_);
-    let _e50 = abs(_e49);
-    let _e58 = (_e49 * (1f / max(max(max(_e50.x, _e50.y), _e50.z), 0.000000000000000000000000000000000000011754944f)));
-    let _e62 = (_e58 * inverseSqrt(max(dot(_e58, _e58), 0.000000000000000000000000000000000000011754944f)));
-    let _e64 = max(dot(_e16, _e62), 0f);
-    let _e68 = (_e62 + (_e40 * inverseSqrt(max(dot(_e40, _e40), 0.000000000000000000000000000000000000011754944f))));
-    return vec4<f32>(clamp((vec3<f32>(0.01f, 0.01f, 0.016f) + ((_e64 * vec3<f32>(0.5f, 0.3f, 0.2f)) + (((_e64 * 6.7708335f) * pow(max((dot(_e16, _e68) * inverseSqrt(max(dot(_e68, _e68), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 48f)) * vec3(0.5f)))), vec3(0f), vec3(1f)), 1f);
+    let _e15 = (varying1_ * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e3.x, _e3.y), _e3.z)) & 2139095040u))));
+    let _e20 = (_e15 * inverseSqrt(max(dot(_e15, _e15), 0.000000000000000000000000000000000000011754944f)));
+    let _e35 = -(varying0_);
+    let _e36 = abs(_e35);
+    let _e48 = (_e35 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e36.x, _e36.y), _e36.z)) & 2139095040u))));
+    let _e57 = (vec3<f32>(2f, 3f, 4f) - varying0_);
+    let _e58 = abs(_e57);
+    let _e70 = (_e57 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e58.x, _e58.y), _e58.z)) & 2139095040u))));
+    let _e74 = (_e70 * inverseSqrt(max(dot(_e70, _e70), 0.000000000000000000000000000000000000011754944f)));
+    let _e76 = max(dot(_e20, _e74), 0f);
+    let _e80 = (_e74 + (_e48 * inverseSqrt(max(dot(_e48, _e48), 0.000000000000000000000000000000000000011754944f))));
+    return vec4<f32>(clamp((vec3<f32>(0.01f, 0.01f, 0.016f) + ((_e76 * vec3<f32>(0.5f, 0.3f, 0.2f)) + (((_e76 * 6.7708335f) * pow(max((dot(_e20, _e80) * inverseSqrt(max(dot(_e80, _e80), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 48f)) * vec3(0.5f)))), vec3(0f), vec3(1f)), 1f);
 }

@@ -25,9 +25,9 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
 @fragment 
 fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>) -> @location(0) vec4<f32> {
     let _e3 = abs(varying1_);
-    let _e12 = (varying1_ * (1f / max(max(max(_e3.x, _e3.y), _e3.z), 0.000000000000000000000000000000000000011754944f)));
-    let _e30 = (vec3<f32>(2.5f, 1.5f, -1.5f) - varying0_);
-    let _e31 = abs(_e30);
-    let _e39 = (_e30 * (1f / max(max(max(_e31.x, _e31.y), _e31.z), 0.000000000000000000000000000000000000011754944f)));
-    return vec4<f32>(clamp((vec3(0.005f) + (max(dot((_e12 * inverseSqrt(max(dot(_e12, _e12), 0.000000000000000000000000000000000000011754944f))), (_e39 * inverseSqrt(max(dot(_e39, _e39), 0.000000000000000000000000000000000000011754944f)))), 0f) * vec3<f32>(0.85f, 0.85f, 0.8f))), vec3(0f), vec3(1f)), 1f);
+    let _e15 = (varying1_ * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e3.x, _e3.y), _e3.z)) & 2139095040u))));
+    let _e34 = (vec3<f32>(2.5f, 1.5f, -1.5f) - varying0_);
+    let _e35 = abs(_e34);
+    let _e47 = (_e34 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e35.x, _e35.y), _e35.z)) & 2139095040u))));
+    return vec4<f32>(clamp((vec3(0.005f) + (max(dot((_e15 * inverseSqrt(max(dot(_e15, _e15), 0.000000000000000000000000000000000000011754944f))), (_e47 * inverseSqrt(max(dot(_e47, _e47), 0.000000000000000000000000000000000000011754944f)))), 0f) * vec3<f32>(0.85f, 0.85f, 0.8f))), vec3(0f), vec3(1f)), 1f);
 }

@@ -359,6 +359,22 @@ pub fn apply(expr: &Expr, ty: Type, args: &[&Bound]) -> Bound {
                         hi: v[i].hi.floor(),
                     }
                 }),
+                // Exact, and falling as |x| grows.
+                Unary::BinadeScale => (0..n).for_each(|i| {
+                    let a = abs(v[i]);
+                    out[i] = Interval {
+                        lo: crate::ir::binade_scale(a.hi),
+                        hi: crate::ir::binade_scale(a.lo),
+                    }
+                }),
+                // Exact, and rising with |x|.
+                Unary::Binade => (0..n).for_each(|i| {
+                    let a = abs(v[i]);
+                    out[i] = Interval {
+                        lo: crate::ir::binade(a.lo),
+                        hi: crate::ir::binade(a.hi),
+                    }
+                }),
                 Unary::Length => return Float([f.length(&v[..n]), zero, zero, zero], 1),
                 Unary::Normalize => out[..n].copy_from_slice(&f.normalize(&v[..n])),
             }
