@@ -23,7 +23,8 @@
 //!
 //! A round is one submission of `--draws` full-screen draws (no depth test:
 //! every draw shades every pixel) followed by `device.poll(wait)`; rounds
-//! alternate between the shaders (the order reversed every other round).
+//! alternate between the shaders, every shader taking every place in the
+//! round equally often (`throughput::round_order`).
 //! Each round is timed twice: by the wall clock, and by the CPU time all
 //! the process's threads spent in it (`throughput::alternate_rounds`; on
 //! lavapipe that is the shader work itself, which other processes' load
@@ -32,8 +33,10 @@
 //! each of lightc's shaders whether it meets the issue's goal by the median
 //! rounds' CPU time, the steadier measure on a shared machine (`Fast` and
 //! `Exact` with ranges at most 1.00 × the hand-written, `Exact` without
-//! ranges at most 1.05 ×; `Fast` without ranges is held to 1.00 too). The
-//! figures are reported, never asserted.
+//! ranges at most 1.05 ×; `Fast` without ranges is held to 1.00 too):
+//! "met", "within the run's noise" where it misses by no more than the
+//! hand-written shader timed again differs from itself, else "NOT met".
+//! The figures are reported, never asserted.
 //!
 //! ```sh
 //! cargo bench -p lightc-runtime --bench gpu_throughput [-- --size 1024 --draws 8 --rounds 15 --only NAME]
@@ -254,6 +257,16 @@ fn main() {
             )
         };
         let (hand_median, hand_fastest, hand_cpu, hand_cpu_fastest) = stats(0);
+        // The run's noise: how far the hand-written shader timed again is
+        // from itself, by the measure the goals read.
+        let noise = {
+            let (again, _, again_cpu, _) = stats(1);
+            match (again_cpu, hand_cpu) {
+                (Some(c), Some(h)) => c.as_secs_f64() / h.as_secs_f64(),
+                _ => again.as_secs_f64() / hand_median.as_secs_f64(),
+            }
+        };
+        let noise = (noise - 1.0).abs();
         for (k, name) in names.iter().enumerate() {
             let (median, fastest, cpu, cpu_fastest) = stats(k);
             let ratio = median.as_secs_f64() / hand_median.as_secs_f64();
@@ -290,11 +303,15 @@ fn main() {
                     } else {
                         1.05
                     };
-                    let met = cpu_ratio.unwrap_or(ratio) <= limit;
-                    format!(
-                        "; goal <= {limit:.2}: {}",
-                        if met { "met" } else { "NOT met" }
-                    )
+                    let r = cpu_ratio.unwrap_or(ratio);
+                    let verdict = if r <= limit {
+                        "met".to_string()
+                    } else if r <= limit + noise {
+                        format!("within the run's noise ({:.1}%) of it", 100.0 * noise)
+                    } else {
+                        "NOT met".to_string()
+                    };
+                    format!("; goal <= {limit:.2}: {verdict}")
                 });
                 summary.push(format!(
                     "{}: {name} / hand = {ratio:.3} wall median, {fastest_ratio:.3} wall fastest, {} CPU median, {} CPU fastest; max colour difference {diff}{}",

@@ -9,7 +9,8 @@
 //! lean outwards like a hemisphere's, so the diffuse term and the
 //! highlight vary across the screen. A round is one [`Gpu::draw`] of
 //! `draws` full-screen draws in one submission, waited for; rounds
-//! alternate between the shaders after one warm-up round each.
+//! alternate between the shaders after one warm-up round each, in an order
+//! that gives every shader every place in the round ([`round_order`]).
 
 use std::time::Duration;
 
@@ -126,7 +127,7 @@ pub fn scene_frame(gpu: &Gpu, compiled: &Compiled, size: u32) -> Result<Frame, R
 }
 
 /// Each frame's round times: one warm-up round each, then `rounds` timed
-/// rounds each, the order of the frames reversed every other round.
+/// rounds each, in [`round_order`].
 /// `step` is called after each timed round (for a progress bar).
 pub fn alternate(
     gpu: &Gpu,
@@ -187,8 +188,7 @@ pub fn alternate_copies(
     let n = shaders.len();
     let mut times = vec![Vec::with_capacity(rounds); n];
     for round in 0..rounds {
-        for i in 0..n {
-            let k = if round % 2 == 0 { i } else { n - 1 - i };
+        for k in round_order(n, round) {
             let frame = shaders[k][round % shaders[k].len()];
             let before = process_cpu_time();
             let wall = gpu.draw(frame, draws)?;
@@ -201,6 +201,25 @@ pub fn alternate_copies(
         }
     }
     Ok(times)
+}
+
+/// The order in which round `round` draws `n` shaders: the list rotated
+/// by one place every two rounds, and reversed every other round.
+///
+/// Where a shader sits in the round can cost it: on lavapipe the first
+/// and last draws after a wait measured a few per cent slower than the
+/// rest, which, with a fixed order reversed every other round, kept the
+/// first shader (the benches' baseline) at an end always and biased every
+/// ratio to it (the baseline timed twice gave 0.96–0.97 in every scene).
+/// Rotated, every shader takes every place equally often over `2n`
+/// rounds, and each pair of neighbours is drawn in both orders.
+pub fn round_order(n: usize, round: usize) -> Vec<usize> {
+    let shift = (round / 2) % n.max(1);
+    let mut order: Vec<usize> = (0..n).map(|i| (i + shift) % n).collect();
+    if round % 2 == 1 {
+        order.reverse();
+    }
+    order
 }
 
 /// The CPU time every thread of this process has run for, in nanoseconds,
@@ -266,6 +285,28 @@ mod tests {
         std::hint::black_box(x);
         let after = process_cpu_time().expect("still there");
         assert!(after > before, "{before:?} {after:?}");
+    }
+
+    #[test]
+    fn round_order_gives_every_shader_every_place() {
+        for n in 1..9 {
+            let mut places = vec![vec![0; n]; n];
+            for round in 0..2 * n {
+                let order = round_order(n, round);
+                let mut sorted = order.clone();
+                sorted.sort();
+                assert_eq!(sorted, (0..n).collect::<Vec<_>>(), "{order:?}");
+                for (place, &k) in order.iter().enumerate() {
+                    places[k][place] += 1;
+                }
+            }
+            for (k, p) in places.iter().enumerate() {
+                assert!(
+                    p.iter().all(|&c| c == 2),
+                    "n = {n}: shader {k} at places {p:?}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -4,7 +4,7 @@
 //! that a scene declaring nothing compiles as it always did.
 
 use lightc::interp::{self, Env, Uniforms, bounds};
-use lightc::ir::{Expr, Program, Unary};
+use lightc::ir::{Binary, Expr, Program, Unary};
 use lightc::spec::Ranges;
 use lightc::{Face, Options, Precision, Sample, Scene, reference};
 use lightc_tests::random::{self, Rng};
@@ -45,10 +45,20 @@ fn ranges_drop_the_guards_they_prove_unnecessary() {
     let clamp = |p: &Program| count(p, |e| matches!(e, Expr::Clamp(..)));
     assert_eq!(abs(without), 3, "{without}");
     assert_eq!(abs(with), 0, "{with}");
-    // With them: a bare normalize for n, E, VP and the half vector, and
-    // no inverseSqrt and its floor at all.
-    assert_eq!(normalize(with), 4, "{with}");
-    assert_eq!(inverse_sqrt(with), 0, "{with}");
+    // With them: a bare normalize for n, E and VP, the half vector's
+    // cosine `(n·h) · inverseSqrt(h·h)`, and no floor before it.
+    let floored_inverse_sqrt = |p: &Program| {
+        count(p, |e| match *e {
+            Expr::Unary(Unary::InverseSqrt, x) => {
+                matches!(p.nodes[x.index()].expr, Expr::Binary(Binary::Max, ..))
+            }
+            _ => false,
+        })
+    };
+    assert_eq!(normalize(with), 3, "{with}");
+    assert_eq!(inverse_sqrt(with), 1, "{with}");
+    assert_eq!(floored_inverse_sqrt(with), 0, "{with}");
+    assert!(floored_inverse_sqrt(without) > 0, "{without}");
     // Every term is non-negative, so the clamp's lower half goes; the
     // colour may exceed 1, so its upper half stays, as a `min`.
     assert_eq!(clamp(without), 1);

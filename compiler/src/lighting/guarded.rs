@@ -254,15 +254,18 @@ fn plain(b: &mut Builder, squared: Handle) -> bool {
 
 /// `n · v / |v|` for a vector whose length is at most a small constant
 /// (the half vector, `|h| ≤ 2`), so that no overflow scaling is needed:
-/// `dot(n, normalize(v))` where the bounds prove `v` away from 0, else
-/// the zero-safe `dot(n, v) · inverseSqrt(max(v·v, 2⁻¹²⁶))` (2⁻¹⁴ in
-/// `f16`), which is 0 for `v = 0` and scales one scalar instead of three
-/// components; in every tier.
+/// `dot(n, v) · inverseSqrt(v·v)` where the bounds prove `v` away from 0,
+/// else the zero-safe `dot(n, v) · inverseSqrt(max(v·v, 2⁻¹²⁶))` (2⁻¹⁴ in
+/// `f16`), which is 0 for `v = 0`; in every tier. Either scales one scalar
+/// where `dot(n, normalize(v))` scales three components: `normalize` is
+/// one SPIR-V instruction, but drivers expand it to `v · inverseSqrt(v·v)`
+/// (lavapipe drew brass 2–3% faster this way).
 pub(super) fn cosine_to_short(b: &mut Builder, n: Handle, v: Handle) -> Handle {
     let squared = b.dot(v, v);
     if plain(b, squared) {
-        let unit = b.unary(Unary::Normalize, v);
-        return b.dot(n, unit);
+        let inverse = b.unary(Unary::InverseSqrt, squared);
+        let along = b.dot(n, v);
+        return b.mul(along, inverse);
     }
     let least = if b.ty(v).is_half() {
         F16_MIN_NORMAL

@@ -20,10 +20,11 @@ void main() {
     vec3 _e22 = (vec3(1.0, 3.0, 2.0) - varying0_);
     vec3 _e24 = normalize(_e22);
     float _e29 = max(dot(_e3, _e24), 0.0);
-    vec3 _e50 = (vec3(-2.0, 2.0, 1.0) - varying0_);
-    vec3 _e51 = normalize(_e50);
-    float _e62 = dot(_e51, vec3(-0.34815532, 0.34815532, 0.87038827));
-    _fs2p_location0 = vec4(min(((vec3(0.04) + ((1.0 / (0.5 + (0.02 * dot(_e22, _e22)))) * ((_e29 * vec3(0.6, 0.3, 0.2)) + (((_e29 > 0.0) ? pow(max(dot(_e3, normalize((_e24 + normalize(-(varying0_))))), 1.1754944e-38), 40.0) : 0.0) * vec3(0.8))))) + (((1.0 / (1.0 + (length(_e50) * 0.1))) * ((_e62 >= 0.9063078) ? pow(max(_e62, 0.9063078), 4.0) : 0.0)) * (max(dot(_e3, _e51), 0.0) * vec3(0.24, 0.12, 0.1)))), vec3(1.0)), 1.0);
+    vec3 _e33 = (_e24 + normalize(-(varying0_)));
+    vec3 _e52 = (vec3(-2.0, 2.0, 1.0) - varying0_);
+    vec3 _e53 = normalize(_e52);
+    float _e64 = dot(_e53, vec3(-0.34815532, 0.34815532, 0.87038827));
+    _fs2p_location0 = vec4(min(((vec3(0.04) + ((1.0 / (0.5 + (0.02 * dot(_e22, _e22)))) * ((_e29 * vec3(0.6, 0.3, 0.2)) + (((_e29 > 0.0) ? pow(max((dot(_e3, _e33) * inversesqrt(dot(_e33, _e33))), 1.1754944e-38), 40.0) : 0.0) * vec3(0.8))))) + (((1.0 / (1.0 + (length(_e52) * 0.1))) * ((_e64 >= 0.9063078) ? pow(max(_e64, 0.9063078), 4.0) : 0.0)) * (max(dot(_e3, _e53), 0.0) * vec3(0.24, 0.12, 0.1)))), vec3(1.0)), 1.0);
     return;
 }
 

@@ -28,8 +28,9 @@ fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>)
     let _e22 = (vec3<f32>(1f, 3f, 2f) - varying0_);
     let _e24 = normalize(_e22);
     let _e29 = max(dot(_e3, _e24), 0f);
-    let _e50 = (vec3<f32>(-2f, 2f, 1f) - varying0_);
-    let _e51 = normalize(_e50);
-    let _e62 = dot(_e51, vec3<f32>(-0.34815532f, 0.34815532f, 0.87038827f));
-    return vec4<f32>(min(((vec3(0.04f) + ((1f / (0.5f + (0.02f * dot(_e22, _e22)))) * ((_e29 * vec3<f32>(0.6f, 0.3f, 0.2f)) + (select(0f, pow(max(dot(_e3, normalize((_e24 + normalize(-(varying0_))))), 0.000000000000000000000000000000000000011754944f), 40f), (_e29 > 0f)) * vec3(0.8f))))) + (((1f / (1f + (length(_e50) * 0.1f))) * select(0f, pow(max(_e62, 0.9063078f), 4f), (_e62 >= 0.9063078f))) * (max(dot(_e3, _e51), 0f) * vec3<f32>(0.24f, 0.12f, 0.1f)))), vec3(1f)), 1f);
+    let _e33 = (_e24 + normalize(-(varying0_)));
+    let _e52 = (vec3<f32>(-2f, 2f, 1f) - varying0_);
+    let _e53 = normalize(_e52);
+    let _e64 = dot(_e53, vec3<f32>(-0.34815532f, 0.34815532f, 0.87038827f));
+    return vec4<f32>(min(((vec3(0.04f) + ((1f / (0.5f + (0.02f * dot(_e22, _e22)))) * ((_e29 * vec3<f32>(0.6f, 0.3f, 0.2f)) + (select(0f, pow(max((dot(_e3, _e33) * inverseSqrt(dot(_e33, _e33))), 0.000000000000000000000000000000000000011754944f), 40f), (_e29 > 0f)) * vec3(0.8f))))) + (((1f / (1f + (length(_e52) * 0.1f))) * select(0f, pow(max(_e64, 0.9063078f), 4f), (_e64 >= 0.9063078f))) * (max(dot(_e3, _e53), 0f) * vec3<f32>(0.24f, 0.12f, 0.1f)))), vec3(1f)), 1f);
 }
