@@ -341,7 +341,7 @@ impl Writer {
                     Unary::Length => 6,
                     Unary::Floor => 7,
                     Unary::BinadeScale => 8,
-                    Unary::Binade => 9,
+                    Unary::MaxBinade => 9,
                 });
                 self.handle(h);
             }

@@ -205,10 +205,16 @@ fn main() {
         sources.push(FLOOR_WGSL.to_string());
         let floor = names.len() - 1;
         // Each shader draws into COPIES frames of its own in turn.
-        let copies: Vec<Vec<Frame>> = sources
-            .iter()
-            .map(|source| (0..COPIES).map(|_| frame(source.clone())).collect())
-            .collect();
+        // Made copy by copy, every shader's first, then every shader's
+        // second, …: made shader by shader, the first shader's frames were
+        // the first memory the driver handed out, and the hand-written
+        // shader timed against itself measured 0.96–0.97 in every run.
+        let mut copies: Vec<Vec<Frame>> = sources.iter().map(|_| Vec::new()).collect();
+        for _ in 0..COPIES {
+            for (c, source) in copies.iter_mut().zip(&sources) {
+                c.push(frame(source.clone()));
+            }
+        }
         let frames: Vec<&Frame> = copies.iter().map(|c| &c[0]).collect();
 
         // The shaders must draw the same picture, or timing them compares nothing.

@@ -37,14 +37,15 @@ fn ranges_drop_the_guards_they_prove_unnecessary() {
     };
     let (with, without) = (compile(&ranged), compile(&plain));
     let (with, without) = (with.program(), without.program());
-    // Without ranges: the overflow scaling (|v| and its largest
-    // component) for n, E and VP, and the floors before inverseSqrt.
-    let abs = |p: &Program| count(p, |e| matches!(e, Expr::Unary(Unary::Abs, _)));
+    // Without ranges: the overflow scaling (by the power of two of the
+    // largest component) for n, E and VP, and the floors before
+    // inverseSqrt.
+    let scalings = |p: &Program| count(p, |e| matches!(e, Expr::Unary(Unary::BinadeScale, _)));
     let normalize = |p: &Program| count(p, |e| matches!(e, Expr::Unary(Unary::Normalize, _)));
     let inverse_sqrt = |p: &Program| count(p, |e| matches!(e, Expr::Unary(Unary::InverseSqrt, _)));
     let clamp = |p: &Program| count(p, |e| matches!(e, Expr::Clamp(..)));
-    assert_eq!(abs(without), 3, "{without}");
-    assert_eq!(abs(with), 0, "{with}");
+    assert_eq!(scalings(without), 3, "{without}");
+    assert_eq!(scalings(with), 0, "{with}");
     // With them: a bare normalize for n, E and VP, the half vector's
     // cosine `(n·h) · inverseSqrt(h·h)`, and no floor before it.
     let floored_inverse_sqrt = |p: &Program| {

@@ -272,21 +272,18 @@ fn cutoff_180_has_no_spot() {
 fn constant_attenuation_and_directional_lights_need_no_distance() {
     // A positional light's VP is scaled by the power of two of its largest
     // component (`guarded::scaled`), which divides nothing; an attenuation
-    // that reads the distance also rescales the length back (`Binade`) and
-    // divides once, and a directional light does neither.
+    // that reads the distance divides once, and a directional light does
+    // neither.
     let divisions = |p: &Program| count(p, |e| matches!(e, Expr::Binary(Binary::Div, ..)));
     let scalings = |p: &Program| count(p, |e| matches!(e, Expr::Unary(Unary::BinadeScale, _)));
-    let rescalings = |p: &Program| count(p, |e| matches!(e, Expr::Unary(Unary::Binade, _)));
     let mut scene = base();
     let constant = program(&scene);
     assert_eq!(divisions(&constant), 0, "attenuation 1/0/0: {constant}");
     assert_eq!(scalings(&constant), 1, "attenuation 1/0/0: {constant}");
-    assert_eq!(rescalings(&constant), 0, "attenuation 1/0/0: {constant}");
     scene.lights[0].quadratic_attenuation = 0.1;
     let attenuated = program(&scene);
     assert_eq!(divisions(&attenuated), 1, "{attenuated}");
     assert_eq!(scalings(&attenuated), 1, "{attenuated}");
-    assert_eq!(rescalings(&attenuated), 1, "{attenuated}");
     scene.lights[0].position = [1.0, 2.0, 3.0, 0.0];
     let directional = program(&scene);
     assert_eq!(divisions(&directional), 0, "directional: {directional}");

@@ -133,6 +133,7 @@ impl Builder {
             },
             Expr::Convert(h, scalar) => t(h).with_scalar(*scalar),
             Expr::Unary(Unary::Length, h) => Type::Scalar(t(h).float_scalar()),
+            Expr::Unary(Unary::MaxBinade, _) => Type::Scalar(super::Scalar::F32),
             Expr::Unary(_, h) => t(h),
             Expr::Binary(op, a, b) => match op {
                 _ if op.is_comparison() => Type::BOOL,

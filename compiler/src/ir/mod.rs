@@ -501,12 +501,15 @@ pub enum Unary {
     /// (`lighting::guarded`): a product by a power of two rounds nothing,
     /// and costs two integer operations where `1 / m` costs a division.
     BinadeScale,
-    /// The power of two `2ᵉ` with `2ᵉ ≤ |x| < 2ᵉ⁺¹`, component-wise and
-    /// exactly: f32's `bitcast<f32>(bitcast<u32>(x) & 0x7F800000)`, so 0
-    /// for 0 and for subnormal `x`. `f32` only. `1 / BinadeScale(x)` for
-    /// every normal `x` below `2¹²⁷`: the length of a vector scaled by
-    /// [`Unary::BinadeScale`] is rescaled by it.
-    Binade,
+    /// The power of two `2ᵉ` with `2ᵉ ≤ m < 2ᵉ⁺¹` for `m` the largest
+    /// `|component|` of an `f32` vector (or `|x|` of a scalar): a scalar,
+    /// exactly, from the bits: the unsigned `max` of each component's
+    /// `bitcast<u32>(xᵢ) & 0x7F800000` (the exponent field orders
+    /// magnitudes as `max` of `|xᵢ|` would, to the binade), as f32. 0 where
+    /// every component is 0 or subnormal. `1 / BinadeScale(MaxBinade(v))`
+    /// below `2¹²⁷`: the overflow-safe normalisation scales by that and
+    /// rescales the length by this, with no `abs` or float `max`.
+    MaxBinade,
 }
 
 /// Two-operand operations.

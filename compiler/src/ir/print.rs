@@ -70,7 +70,7 @@ fn op_name(expr: &Expr) -> String {
             Unary::Length => "length",
             Unary::Floor => "floor",
             Unary::BinadeScale => "binade_scale",
-            Unary::Binade => "binade",
+            Unary::MaxBinade => "max_binade",
         }
         .into(),
         Expr::Binary(op, _, _) => match op {

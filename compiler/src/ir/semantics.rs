@@ -75,7 +75,13 @@ pub fn apply<R: Real>(expr: &Expr, ty: Type, args: &[&Value<R>]) -> Value<R> {
                 // reference's wider `x` rounds to f32 first, which may move
                 // it by one binade: the scale stays a power of two).
                 Unary::BinadeScale => Float(v.map(|x| R::of(binade_scale(x.to_f64()))), n as u8),
-                Unary::Binade => Float(v.map(|x| R::of(binade(x.to_f64()))), n as u8),
+                Unary::MaxBinade => {
+                    let m = v[..n]
+                        .iter()
+                        .map(|x| binade(x.to_f64()))
+                        .fold(0.0, f64::max);
+                    Float([R::of(m), R::ZERO, R::ZERO, R::ZERO], 1)
+                }
                 Unary::Length => Float(
                     [
                         q(R::sqrt(dot(&v[..n], &v[..n], q))),
@@ -180,8 +186,10 @@ pub fn binade_scale(x: f64) -> f64 {
     ))
 }
 
-/// [`Unary::Binade`] of `x` rounded to f32, as the GPU computes it (a
-/// magnitude beyond f32's taken as f32's largest, as in [`binade_scale`]).
+/// The power of two `2ᵉ ≤ |x| < 2ᵉ⁺¹` of `x` rounded to f32, from its
+/// exponent bits as the GPU takes them ([`Unary::MaxBinade`] of a scalar;
+/// 0 for 0 and subnormals; a magnitude beyond f32's taken as f32's
+/// largest, as in [`binade_scale`]).
 pub fn binade(x: f64) -> f64 {
     let bits = (x.abs().min(f64::from(f32::MAX)) as f32).to_bits();
     f64::from(f32::from_bits(bits & 0x7F80_0000))
@@ -190,6 +198,7 @@ pub fn binade(x: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::{binade, binade_scale};
+    use crate::ir::{Expr, Type, Unary, Value, apply};
 
     const TWO_127: f64 = 1.7014118346046923e38;
     const SUBNORMAL: f64 = 1e-40;
@@ -212,6 +221,32 @@ mod tests {
             assert!((1.0..2.0).contains(&(x.abs() * s)), "{x} * {s}");
             assert_eq!(s.log2().fract(), 0.0, "{s} is a power of two");
             assert_eq!(binade(x) * s, 1.0, "binade({x}) = 1 / {s}");
+        }
+    }
+
+    #[test]
+    fn max_binade_is_the_binade_of_the_largest_magnitude() {
+        let expr = Expr::Unary(Unary::MaxBinade, crate::ir::Handle::new(0));
+        let of = |v: [f64; 3]| {
+            let x = Value::Float([v[0], v[1], v[2], 0.0], 3);
+            match apply::<f64>(&expr, Type::Scalar(crate::ir::Scalar::F32), &[&x]) {
+                Value::Float(out, 1) => out[0],
+                other => panic!("{other:?}"),
+            }
+        };
+        assert_eq!(of([3.0, -1e-3, 0.5]), 2.0);
+        assert_eq!(of([0.1, -6e10, 5e10]), binade(6e10));
+        assert_eq!(of([0.0, 0.0, 0.0]), 0.0);
+        assert_eq!(of([SUBNORMAL, 0.0, -SUBNORMAL]), 0.0);
+        for v in [
+            [3.0f64, -1e-3, 0.5],
+            [1e-30, -7e-31, 0.0],
+            [1e38, 1.0, -1.7e38],
+        ] {
+            let m = v.iter().fold(0f64, |m, x| m.max(x.abs()));
+            if m < TWO_127 {
+                assert_eq!(binade_scale(of(v)), binade_scale(m), "{v:?}");
+            }
         }
     }
 

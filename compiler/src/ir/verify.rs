@@ -165,9 +165,12 @@ impl Program {
                         Unary::Normalize | Unary::Length if ty.width() == Some(1) => {
                             return fail("normalize and length need a vector".into());
                         }
-                        Unary::BinadeScale | Unary::Binade if ty.scalar() != Some(Scalar::F32) => {
-                            return fail("binade and binade_scale need f32".into());
+                        Unary::BinadeScale | Unary::MaxBinade
+                            if ty.scalar() != Some(Scalar::F32) =>
+                        {
+                            return fail("max_binade and binade_scale need f32".into());
                         }
+                        Unary::MaxBinade => Type::Scalar(Scalar::F32),
                         _ => ty,
                     }
                 }

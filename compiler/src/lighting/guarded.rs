@@ -321,8 +321,7 @@ pub(super) fn fast_normalize(b: &mut Builder, v: Handle) -> Handle {
 /// underflow, from the scaled `u = v · 2⁻ᵉ` ([`scaled`]): the unit
 /// vector is `u · inverseSqrt(max(u·u, 2⁻¹²⁶))` (`u·u` is in [1, 12), or 0
 /// for `v = 0`, which the floor turns into 0) and the length
-/// `(u·u) · inverseSqrt(u·u) · 2ᵉ` ([`Unary::Binade`]; exactly 0 for
-/// `v = 0`).
+/// `(u·u) · inverseSqrt(u·u) · 2ᵉ` (exactly 0 for `v = 0`).
 ///
 /// The scaling keeps `u·u` away from both ends of f32, so the direction is
 /// exact to rounding for every `|v|` below 2¹²⁷, and the scalings round
@@ -330,7 +329,7 @@ pub(super) fn fast_normalize(b: &mut Builder, v: Handle) -> Handle {
 /// (the direction is exact, or 0 where a GPU flushes `v`) and the length
 /// 0, as flushing allows; beyond 2¹²⁷, outside the value range, both are 0.
 fn safe_normalize_with_length(b: &mut Builder, v: Handle) -> (Handle, Handle) {
-    let (u, m) = scaled(b, v);
+    let (u, binade) = scaled(b, v);
     // `u·u` is in [1, 12) or 0, so `(u·u) · inverseSqrt(…)` cannot be the
     // `∞ · 0` that the unscaled Fast form must avoid: one product, not
     // `sqrt(min(…))`.
@@ -340,27 +339,23 @@ fn safe_normalize_with_length(b: &mut Builder, v: Handle) -> (Handle, Handle) {
     let inverse = b.unary(Unary::InverseSqrt, squared_floored);
     let unit = b.mul(u, inverse);
     let length = b.mul(squared, inverse);
-    let binade = b.unary(Unary::Binade, m);
     (unit, b.mul(length, binade))
 }
 
-/// `u = v · 2⁻ᵉ` with `m` the largest `|component|` and `2ᵉ ≤ m < 2ᵉ⁺¹`
-/// ([`Unary::BinadeScale`]), so that `1 ≤ |u| < 2√3` and `u·u` can
-/// neither overflow nor underflow, or `u = 0` for `v = 0`. Returns `u`
-/// and `m`.
+/// `u = v · 2⁻ᵉ` with `2ᵉ ≤ m < 2ᵉ⁺¹` for `m` the largest `|component|`
+/// ([`Unary::MaxBinade`], [`Unary::BinadeScale`]), so that
+/// `1 ≤ |u| < 2√3` and `u·u` can neither overflow nor underflow, or
+/// `u = 0` for `v = 0`. Returns `u` and `2ᵉ`.
 ///
 /// The scale is a power of two, so `u` is `v` to the bit, shifted in
-/// exponent; it costs an `and` and an integer subtraction where
-/// `1 / max(m, 2⁻¹²⁶)` cost a `max` and a division. For subnormal `m`
-/// it is `2¹²⁷` (`u` then below 2, or 0 where a GPU flushes `v`), and for
-/// `m ≥ 2¹²⁷`, outside the value range, 0.
+/// exponent. It is read from the exponent fields alone (an `and` per
+/// component, two unsigned `max` and a subtraction), where
+/// `1 / max(max(|x|, |y|, |z|), 2⁻¹²⁶)` took an `abs` per component, three
+/// float `max` and a division. Where every component is subnormal the
+/// scale is `2¹²⁷` (`u` then below 2, or 0 where a GPU flushes `v`) and
+/// `2ᵉ` is 0; for `m ≥ 2¹²⁷`, outside the value range, the scale is 0.
 fn scaled(b: &mut Builder, v: Handle) -> (Handle, Handle) {
-    let a = b.unary(Unary::Abs, v);
-    let ax = b.swizzle(a, &[0]);
-    let ay = b.swizzle(a, &[1]);
-    let az = b.swizzle(a, &[2]);
-    let m = b.max(ax, ay);
-    let m = b.max(m, az);
-    let scale = b.unary(Unary::BinadeScale, m);
-    (b.mul(v, scale), m)
+    let binade = b.unary(Unary::MaxBinade, v);
+    let scale = b.unary(Unary::BinadeScale, binade);
+    (b.mul(v, scale), binade)
 }

@@ -654,42 +654,91 @@ impl<'a> FunctionLowerer<'a> {
         })
     }
 
-    /// [`Unary::Binade`], `bitcast<f32>(bitcast<u32>(x) & 0x7F800000u)`,
-    /// or with `inverse` [`Unary::BinadeScale`], `bitcast<f32>(0x7F000000u
-    /// − (bitcast<u32>(x) & 0x7F800000u))`; the literals splat to `width`.
-    fn binade(&mut self, x: Handle<Expression>, width: usize, inverse: bool) -> Handle<Expression> {
-        let uint = |this: &mut Self, k: u32| {
-            let k = this.pre_emitted(Expression::Literal(Literal::U32(k)));
-            if width > 1 {
-                this.emitted(Expression::Splat {
-                    size: vector_size(width),
-                    value: k,
-                })
-            } else {
-                k
-            }
-        };
-        let exponent_mask = uint(self, 0x7F80_0000);
-        let scale_base = inverse.then(|| uint(self, 0x7F00_0000));
+    /// A `u32` literal, splat to `width` components.
+    fn uint_literal(&mut self, k: u32, width: usize) -> Handle<Expression> {
+        let k = self.pre_emitted(Expression::Literal(Literal::U32(k)));
+        if width > 1 {
+            self.emitted(Expression::Splat {
+                size: vector_size(width),
+                value: k,
+            })
+        } else {
+            k
+        }
+    }
+
+    /// `bitcast<u32>(x) & 0x7F800000u`, component-wise: the exponent field.
+    fn exponent_bits(&mut self, x: Handle<Expression>, width: usize) -> Handle<Expression> {
+        let mask = self.uint_literal(0x7F80_0000, width);
         let bits = self.emitted(Expression::As {
             expr: x,
             kind: naga::ScalarKind::Uint,
             convert: None,
         });
-        let mut out = self.emitted(Expression::Binary {
+        self.emitted(Expression::Binary {
             op: naga::BinaryOperator::And,
             left: bits,
-            right: exponent_mask,
+            right: mask,
+        })
+    }
+
+    /// [`Unary::BinadeScale`]: `bitcast<f32>(0x7F000000u −
+    /// (bitcast<u32>(x) & 0x7F800000u))`, component-wise; without `mask`
+    /// for an `x` that is an exponent field already (a power of two or 0).
+    fn binade_scale(
+        &mut self,
+        x: Handle<Expression>,
+        width: usize,
+        mask: bool,
+    ) -> Handle<Expression> {
+        let base = self.uint_literal(0x7F00_0000, width);
+        let exponent = if mask {
+            self.exponent_bits(x, width)
+        } else {
+            self.emitted(Expression::As {
+                expr: x,
+                kind: naga::ScalarKind::Uint,
+                convert: None,
+            })
+        };
+        let scale = self.emitted(Expression::Binary {
+            op: naga::BinaryOperator::Subtract,
+            left: base,
+            right: exponent,
         });
-        if let Some(base) = scale_base {
-            out = self.emitted(Expression::Binary {
-                op: naga::BinaryOperator::Subtract,
-                left: base,
-                right: out,
+        self.emitted(Expression::As {
+            expr: scale,
+            kind: naga::ScalarKind::Float,
+            convert: None,
+        })
+    }
+
+    /// [`Unary::MaxBinade`]: the unsigned `max` of the components'
+    /// exponent fields, as an `f32`.
+    fn max_binade(&mut self, x: Handle<Expression>, width: usize) -> Handle<Expression> {
+        let exponents = self.exponent_bits(x, width);
+        let mut most = exponents;
+        if width > 1 {
+            most = self.emitted(Expression::AccessIndex {
+                base: exponents,
+                index: 0,
             });
+            for index in 1..width as u32 {
+                let next = self.emitted(Expression::AccessIndex {
+                    base: exponents,
+                    index,
+                });
+                most = self.emitted(Expression::Math {
+                    fun: MathFunction::Max,
+                    arg: most,
+                    arg1: Some(next),
+                    arg2: None,
+                    arg3: None,
+                });
+            }
         }
         self.emitted(Expression::As {
-            expr: out,
+            expr: most,
             kind: naga::ScalarKind::Float,
             convert: None,
         })
@@ -837,15 +886,22 @@ impl<'a> FunctionLowerer<'a> {
                     index: u32::from(k),
                 })
             }
-            Expr::Unary(op @ (Unary::BinadeScale | Unary::Binade), x) => {
+            Expr::Unary(Unary::BinadeScale, x) => {
                 let arg = v(x);
                 let width = self.program.node(x).ty.width().unwrap_or(1) as usize;
-                self.binade(arg, width, op == Unary::BinadeScale)
+                // A MaxBinade is its exponent field already: no mask.
+                let masked = matches!(self.program.node(x).expr, Expr::Unary(Unary::MaxBinade, _));
+                self.binade_scale(arg, width, !masked)
+            }
+            Expr::Unary(Unary::MaxBinade, x) => {
+                let arg = v(x);
+                let width = self.program.node(x).ty.width().unwrap_or(1) as usize;
+                self.max_binade(arg, width)
             }
             Expr::Unary(op, x) => {
                 let arg = v(x);
                 let fun = match op {
-                    Unary::BinadeScale | Unary::Binade => unreachable!("lowered above"),
+                    Unary::BinadeScale | Unary::MaxBinade => unreachable!("lowered above"),
                     Unary::Neg => {
                         return self.emitted(Expression::Unary {
                             op: naga::UnaryOperator::Negate,

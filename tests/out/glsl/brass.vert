@@ -24,12 +24,12 @@ void main() {
     vec4 _e12 = (_e6 * _e11);
     vec3 _e14 = (_e8 * normal);
     vec3 _e31 = -(_e11.xyz);
-    vec3 _e32 = abs(_e31);
-    vec3 _e44 = (_e31 * uintBitsToFloat((2130706432u - (floatBitsToUint(max(max(_e32.x, _e32.y), _e32.z)) & 2139095040u))));
-    vec3 _e53 = vec3(-0.26726124, 0.5345225, 0.80178374);
-    float _e55 = max(dot(_e14, _e53), 0.0);
-    vec3 _e59 = (_e53 + (_e44 * inversesqrt(max(dot(_e44, _e44), 1.1754944e-38))));
-    VertexOutput _tmp_return = VertexOutput(vec4(_e12.x, _e12.y, ((_e12.z * 2.0) - _e12.w), _e12.w), vec4(clamp((vec3(0.0658824, 0.0447058, 0.0054902) + ((_e55 * vec3(0.780392, 0.568627, 0.113725)) + (((_e55 > 0.0) ? pow(max((dot(_e14, _e59) * inversesqrt(max(dot(_e59, _e59), 1.1754944e-38))), 1.1754944e-38), 27.8974) : 0.0) * vec3(0.992157, 0.941176, 0.807843)))), vec3(0.0), vec3(1.0)), 1.0));
+    uvec3 _e35 = (floatBitsToUint(_e31) & uvec3(2139095040u));
+    vec3 _e46 = (_e31 * uintBitsToFloat((2130706432u - floatBitsToUint(uintBitsToFloat(max(max(_e35.x, _e35.y), _e35.z))))));
+    vec3 _e55 = vec3(-0.26726124, 0.5345225, 0.80178374);
+    float _e57 = max(dot(_e14, _e55), 0.0);
+    vec3 _e61 = (_e55 + (_e46 * inversesqrt(max(dot(_e46, _e46), 1.1754944e-38))));
+    VertexOutput _tmp_return = VertexOutput(vec4(_e12.x, _e12.y, ((_e12.z * 2.0) - _e12.w), _e12.w), vec4(clamp((vec3(0.0658824, 0.0447058, 0.0054902) + ((_e57 * vec3(0.780392, 0.568627, 0.113725)) + (((_e57 > 0.0) ? pow(max((dot(_e14, _e61) * inversesqrt(max(dot(_e61, _e61), 1.1754944e-38))), 1.1754944e-38), 27.8974) : 0.0) * vec3(0.992157, 0.941176, 0.807843)))), vec3(0.0), vec3(1.0)), 1.0));
     gl_Position = _tmp_return.clip_position;
     _vs2fs_location0 = _tmp_return.varying0_;
     return;

@@ -13,11 +13,11 @@ layout(location = 0) out vec4 _fs2p_location0;
 
 void main() {
     vec3 varying0_ = _vs2fs_location0;
-    vec3 _e2 = abs(varying0_);
-    vec3 _e14 = (varying0_ * uintBitsToFloat((2130706432u - (floatBitsToUint(max(max(_e2.x, _e2.y), _e2.z)) & 2139095040u))));
-    vec3 _e19 = (_e14 * inversesqrt(max(dot(_e14, _e14), 1.1754944e-38)));
-    float _e33 = max(dot(_e19, vec3(0.33333334, 0.6666667, 0.6666667)), 0.0);
-    _fs2p_location0 = vec4(clamp(((_e33 * vec3(0.01)) + (((_e33 > 0.0) ? pow(max((dot(_e19, vec3(0.33333334, 0.6666667, 1.6666666)) * 0.5477226), 1.1754944e-38), 32.0) : 0.0) * vec3(0.5))), vec3(0.0), vec3(1.0)), 1.0);
+    uvec3 _e5 = (floatBitsToUint(varying0_) & uvec3(2139095040u));
+    vec3 _e16 = (varying0_ * uintBitsToFloat((2130706432u - floatBitsToUint(uintBitsToFloat(max(max(_e5.x, _e5.y), _e5.z))))));
+    vec3 _e21 = (_e16 * inversesqrt(max(dot(_e16, _e16), 1.1754944e-38)));
+    float _e35 = max(dot(_e21, vec3(0.33333334, 0.6666667, 0.6666667)), 0.0);
+    _fs2p_location0 = vec4(clamp(((_e35 * vec3(0.01)) + (((_e35 > 0.0) ? pow(max((dot(_e21, vec3(0.33333334, 0.6666667, 1.6666666)) * 0.5477226), 1.1754944e-38), 32.0) : 0.0) * vec3(0.5))), vec3(0.0), vec3(1.0)), 1.0);
     return;
 }
 

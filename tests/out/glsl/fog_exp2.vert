@@ -25,8 +25,8 @@ void main() {
     vec4 _e11 = (_e4 * vec4(position, 1.0));
     vec4 _e12 = (_e6 * _e11);
     vec3 _e14 = (_e8 * normal);
-    float _e35 = max(dot(_e14, vec3(-0.57735026, 0.57735026, 0.57735026)), 0.0);
-    VertexOutput _tmp_return = VertexOutput(vec4(_e12.x, _e12.y, ((_e12.z * 2.0) - _e12.w), _e12.w), vec4(clamp((vec3(0.04) + ((_e35 * vec3(0.2, 0.6, 0.3)) + (((_e35 > 0.0) ? pow(max((dot(_e14, vec3(-0.57735026, 0.57735026, 1.5773503)) * 0.56301624), 1.1754944e-38), 12.0) : 0.0) * vec3(0.5)))), vec3(0.0), vec3(1.0)), 1.0), _e11.xyz);
+    float _e33 = max(dot(_e14, vec3(-0.57735026, 0.57735026, 0.57735026)), 0.0);
+    VertexOutput _tmp_return = VertexOutput(vec4(_e12.x, _e12.y, ((_e12.z * 2.0) - _e12.w), _e12.w), vec4(clamp((vec3(0.04) + ((_e33 * vec3(0.2, 0.6, 0.3)) + (((_e33 > 0.0) ? pow(max((dot(_e14, vec3(-0.57735026, 0.57735026, 1.5773503)) * 0.56301624), 1.1754944e-38), 12.0) : 0.0) * vec3(0.5)))), vec3(0.0), vec3(1.0)), 1.0), _e11.xyz);
     gl_Position = _tmp_return.clip_position;
     _vs2fs_location0 = _tmp_return.varying0_;
     _vs2fs_location1 = _tmp_return.varying1_;

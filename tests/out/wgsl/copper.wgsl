@@ -24,17 +24,17 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
 
 @fragment 
 fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>) -> @location(0) vec4<f32> {
-    let _e3 = abs(varying1_);
-    let _e15 = (varying1_ * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e3.x, _e3.y), _e3.z)) & 2139095040u))));
-    let _e20 = (_e15 * inverseSqrt(max(dot(_e15, _e15), 0.000000000000000000000000000000000000011754944f)));
-    let _e37 = -(varying0_);
-    let _e38 = abs(_e37);
-    let _e50 = (_e37 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e38.x, _e38.y), _e38.z)) & 2139095040u))));
-    let _e59 = (vec3<f32>(2f, 3f, 4f) - varying0_);
-    let _e60 = abs(_e59);
-    let _e72 = (_e59 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e60.x, _e60.y), _e60.z)) & 2139095040u))));
-    let _e76 = (_e72 * inverseSqrt(max(dot(_e72, _e72), 0.000000000000000000000000000000000000011754944f)));
-    let _e78 = max(dot(_e20, _e76), 0f);
-    let _e82 = (_e76 + (_e50 * inverseSqrt(max(dot(_e50, _e50), 0.000000000000000000000000000000000000011754944f))));
-    return vec4<f32>(clamp((vec3<f32>(0.03825f, 0.0147f, 0.0045f) + ((_e78 * vec3<f32>(0.7038f, 0.27048f, 0.0828f)) + (select(0f, pow(max((dot(_e20, _e82) * inverseSqrt(max(dot(_e82, _e82), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 12.8f), (_e78 > 0f)) * vec3<f32>(0.256777f, 0.137622f, 0.086014f)))), vec3(0f), vec3(1f)), 1f);
+    let _e6 = (bitcast<vec3<u32>>(varying1_) & vec3(2139095040u));
+    let _e17 = (varying1_ * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e6.x, _e6.y), _e6.z))))));
+    let _e22 = (_e17 * inverseSqrt(max(dot(_e17, _e17), 0.000000000000000000000000000000000000011754944f)));
+    let _e39 = -(varying0_);
+    let _e43 = (bitcast<vec3<u32>>(_e39) & vec3(2139095040u));
+    let _e54 = (_e39 * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e43.x, _e43.y), _e43.z))))));
+    let _e63 = (vec3<f32>(2f, 3f, 4f) - varying0_);
+    let _e67 = (bitcast<vec3<u32>>(_e63) & vec3(2139095040u));
+    let _e78 = (_e63 * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e67.x, _e67.y), _e67.z))))));
+    let _e82 = (_e78 * inverseSqrt(max(dot(_e78, _e78), 0.000000000000000000000000000000000000011754944f)));
+    let _e84 = max(dot(_e22, _e82), 0f);
+    let _e88 = (_e82 + (_e54 * inverseSqrt(max(dot(_e54, _e54), 0.000000000000000000000000000000000000011754944f))));
+    return vec4<f32>(clamp((vec3<f32>(0.03825f, 0.0147f, 0.0045f) + ((_e84 * vec3<f32>(0.7038f, 0.27048f, 0.0828f)) + (select(0f, pow(max((dot(_e22, _e88) * inverseSqrt(max(dot(_e88, _e88), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 12.8f), (_e84 > 0f)) * vec3<f32>(0.256777f, 0.137622f, 0.086014f)))), vec3(0f), vec3(1f)), 1f);
 }

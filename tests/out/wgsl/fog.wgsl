@@ -24,23 +24,23 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
 
 @fragment 
 fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>) -> @location(0) vec4<f32> {
-    let _e3 = abs(varying1_);
-    let _e15 = (varying1_ * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e3.x, _e3.y), _e3.z)) & 2139095040u))));
-    let _e20 = (_e15 * inverseSqrt(max(dot(_e15, _e15), 0.000000000000000000000000000000000000011754944f)));
-    let _e33 = -(varying0_);
-    let _e34 = abs(_e33);
-    let _e46 = (_e33 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e34.x, _e34.y), _e34.z)) & 2139095040u))));
-    let _e55 = (vec3<f32>(2f, 2f, 1f) - varying0_);
-    let _e56 = abs(_e55);
-    let _e68 = (_e55 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e56.x, _e56.y), _e56.z)) & 2139095040u))));
-    let _e72 = (_e68 * inverseSqrt(max(dot(_e68, _e68), 0.000000000000000000000000000000000000011754944f)));
-    let _e74 = max(dot(_e20, _e72), 0f);
-    let _e78 = (_e72 + (_e46 * inverseSqrt(max(dot(_e46, _e46), 0.000000000000000000000000000000000000011754944f))));
-    let _e92 = vec4<f32>(clamp((vec3(0.04f) + ((_e74 * vec3<f32>(0.8f, 0.15f, 0.1f)) + (select(0f, pow(max((dot(_e20, _e78) * inverseSqrt(max(dot(_e78, _e78), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 32f), (_e74 > 0f)) * vec3(0.7f)))), vec3(0f), vec3(1f)), 1f);
-    let _e93 = abs(varying0_);
-    let _e98 = max(max(_e93.x, _e93.y), _e93.z);
-    let _e105 = (varying0_ * bitcast<f32>((2130706432u - (bitcast<u32>(_e98) & 2139095040u))));
-    let _e106 = dot(_e105, _e105);
-    let _e125 = vec3<f32>(0.55f, 0.6f, 0.7f);
-    return vec4<f32>((_e125 + ((_e92.xyz - _e125) * clamp(((4.5f - min(((_e106 * inverseSqrt(max(_e106, 0.000000000000000000000000000000000000011754944f))) * bitcast<f32>((bitcast<u32>(_e98) & 2139095040u))), 340282350000000000000000000000000000000f)) * 0.4f), 0f, 1f))), _e92.w);
+    let _e6 = (bitcast<vec3<u32>>(varying1_) & vec3(2139095040u));
+    let _e17 = (varying1_ * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e6.x, _e6.y), _e6.z))))));
+    let _e22 = (_e17 * inverseSqrt(max(dot(_e17, _e17), 0.000000000000000000000000000000000000011754944f)));
+    let _e35 = -(varying0_);
+    let _e39 = (bitcast<vec3<u32>>(_e35) & vec3(2139095040u));
+    let _e50 = (_e35 * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e39.x, _e39.y), _e39.z))))));
+    let _e59 = (vec3<f32>(2f, 2f, 1f) - varying0_);
+    let _e63 = (bitcast<vec3<u32>>(_e59) & vec3(2139095040u));
+    let _e74 = (_e59 * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e63.x, _e63.y), _e63.z))))));
+    let _e78 = (_e74 * inverseSqrt(max(dot(_e74, _e74), 0.000000000000000000000000000000000000011754944f)));
+    let _e80 = max(dot(_e22, _e78), 0f);
+    let _e84 = (_e78 + (_e50 * inverseSqrt(max(dot(_e50, _e50), 0.000000000000000000000000000000000000011754944f))));
+    let _e98 = vec4<f32>(clamp((vec3(0.04f) + ((_e80 * vec3<f32>(0.8f, 0.15f, 0.1f)) + (select(0f, pow(max((dot(_e22, _e84) * inverseSqrt(max(dot(_e84, _e84), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 32f), (_e80 > 0f)) * vec3(0.7f)))), vec3(0f), vec3(1f)), 1f);
+    let _e102 = (bitcast<vec3<u32>>(varying0_) & vec3(2139095040u));
+    let _e108 = bitcast<f32>(max(max(_e102.x, _e102.y), _e102.z));
+    let _e113 = (varying0_ * bitcast<f32>((2130706432u - bitcast<u32>(_e108))));
+    let _e114 = dot(_e113, _e113);
+    let _e129 = vec3<f32>(0.55f, 0.6f, 0.7f);
+    return vec4<f32>((_e129 + ((_e98.xyz - _e129) * clamp(((4.5f - min(((_e114 * inverseSqrt(max(_e114, 0.000000000000000000000000000000000000011754944f))) * _e108), 340282350000000000000000000000000000000f)) * 0.4f), 0f, 1f))), _e98.w);
 }

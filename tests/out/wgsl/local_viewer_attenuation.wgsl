@@ -21,18 +21,18 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
     let _e13 = _e11.xyz;
     let _e14 = (_e8 * normal);
     let _e27 = -(_e13);
-    let _e28 = abs(_e27);
-    let _e40 = (_e27 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e28.x, _e28.y), _e28.z)) & 2139095040u))));
-    let _e53 = (vec3<f32>(1.5f, 2f, 2.5f) - _e13);
-    let _e54 = abs(_e53);
-    let _e59 = max(max(_e54.x, _e54.y), _e54.z);
-    let _e66 = (_e53 * bitcast<f32>((2130706432u - (bitcast<u32>(_e59) & 2139095040u))));
-    let _e67 = dot(_e66, _e66);
-    let _e69 = inverseSqrt(max(_e67, 0.000000000000000000000000000000000000011754944f));
-    let _e70 = (_e66 * _e69);
-    let _e76 = ((_e67 * _e69) * bitcast<f32>((bitcast<u32>(_e59) & 2139095040u)));
-    let _e85 = max(dot(_e14, _e70), 0f);
-    let _e90 = (_e70 + (_e40 * inverseSqrt(max(dot(_e40, _e40), 0.000000000000000000000000000000000000011754944f))));
+    let _e31 = (bitcast<vec3<u32>>(_e27) & vec3(2139095040u));
+    let _e42 = (_e27 * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e31.x, _e31.y), _e31.z))))));
+    let _e55 = (vec3<f32>(1.5f, 2f, 2.5f) - _e13);
+    let _e59 = (bitcast<vec3<u32>>(_e55) & vec3(2139095040u));
+    let _e65 = bitcast<f32>(max(max(_e59.x, _e59.y), _e59.z));
+    let _e70 = (_e55 * bitcast<f32>((2130706432u - bitcast<u32>(_e65))));
+    let _e71 = dot(_e70, _e70);
+    let _e73 = inverseSqrt(max(_e71, 0.000000000000000000000000000000000000011754944f));
+    let _e74 = (_e70 * _e73);
+    let _e76 = ((_e71 * _e73) * _e65);
+    let _e85 = max(dot(_e14, _e74), 0f);
+    let _e90 = (_e74 + (_e42 * inverseSqrt(max(dot(_e42, _e42), 0.000000000000000000000000000000000000011754944f))));
     return VertexOutput((_e6 * _e11), vec4<f32>(clamp((vec3(0.04f) + ((1f / (0.5f + (_e76 * (0.2f + (0.05f * _e76))))) * ((vec3(0.02f) + (_e85 * vec3<f32>(0.7f, 0.5f, 0.3f))) + (select(0f, pow(max((dot(_e14, _e90) * inverseSqrt(max(dot(_e90, _e90), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 64f), (_e85 > 0f)) * vec3(0.9f))))), vec3(0f), vec3(1f)), 1f));
 }
 

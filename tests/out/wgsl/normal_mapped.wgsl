@@ -30,28 +30,28 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>, @lo
 
 @fragment 
 fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>, @location(2) varying2_: vec4<f32>, @location(3) varying3_: vec2<f32>) -> @location(0) vec4<f32> {
-    let _e5 = abs(varying1_);
-    let _e17 = (varying1_ * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e5.x, _e5.y), _e5.z)) & 2139095040u))));
-    let _e22 = (_e17 * inverseSqrt(max(dot(_e17, _e17), 0.000000000000000000000000000000000000011754944f)));
-    let _e24 = varying2_.xyz;
-    let _e25 = abs(_e24);
-    let _e37 = (_e24 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e25.x, _e25.y), _e25.z)) & 2139095040u))));
-    let _e41 = (_e37 * inverseSqrt(max(dot(_e37, _e37), 0.000000000000000000000000000000000000011754944f)));
-    let _e53 = textureSample(normal_map, texture_sampler, varying3_);
-    let _e57 = vec3(1f);
-    let _e59 = ((_e53.xyz * 2f) - _e57);
-    let _e67 = (((_e41 * _e59.x) + ((((_e22.yzx * _e41.zxy) - (_e22.zxy * _e41.yzx)) * varying2_.w) * _e59.y)) + (_e22 * _e59.z));
-    let _e68 = abs(_e67);
-    let _e80 = (_e67 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e68.x, _e68.y), _e68.z)) & 2139095040u))));
-    let _e84 = (_e80 * inverseSqrt(max(dot(_e80, _e80), 0.000000000000000000000000000000000000011754944f)));
-    let _e96 = -(varying0_);
-    let _e97 = abs(_e96);
-    let _e109 = (_e96 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e97.x, _e97.y), _e97.z)) & 2139095040u))));
-    let _e118 = (vec3<f32>(2f, 2f, 3f) - varying0_);
-    let _e119 = abs(_e118);
-    let _e131 = (_e118 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e119.x, _e119.y), _e119.z)) & 2139095040u))));
-    let _e135 = (_e131 * inverseSqrt(max(dot(_e131, _e131), 0.000000000000000000000000000000000000011754944f)));
-    let _e137 = max(dot(_e84, _e135), 0f);
-    let _e139 = (_e135 + (_e109 * inverseSqrt(max(dot(_e109, _e109), 0.000000000000000000000000000000000000011754944f))));
-    return vec4<f32>(clamp(((vec3(0.04f) + ((_e137 * vec3<f32>(0.7f, 0.7f, 0.75f)) + (select(0f, pow(max((dot(_e84, _e139) * inverseSqrt(max(dot(_e139, _e139), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 24f), (_e137 > 0f)) * vec3(0.6f)))) + (max(dot(_e84, vec3<f32>(-0.6666667f, -0.33333334f, 0.6666667f)), 0f) * vec3<f32>(0.14f, 0.14f, 0.225f))), vec3(0f), _e57), 1f);
+    let _e8 = (bitcast<vec3<u32>>(varying1_) & vec3(2139095040u));
+    let _e19 = (varying1_ * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e8.x, _e8.y), _e8.z))))));
+    let _e24 = (_e19 * inverseSqrt(max(dot(_e19, _e19), 0.000000000000000000000000000000000000011754944f)));
+    let _e26 = varying2_.xyz;
+    let _e30 = (bitcast<vec3<u32>>(_e26) & vec3(2139095040u));
+    let _e41 = (_e26 * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e30.x, _e30.y), _e30.z))))));
+    let _e45 = (_e41 * inverseSqrt(max(dot(_e41, _e41), 0.000000000000000000000000000000000000011754944f)));
+    let _e57 = textureSample(normal_map, texture_sampler, varying3_);
+    let _e61 = vec3(1f);
+    let _e63 = ((_e57.xyz * 2f) - _e61);
+    let _e71 = (((_e45 * _e63.x) + ((((_e24.yzx * _e45.zxy) - (_e24.zxy * _e45.yzx)) * varying2_.w) * _e63.y)) + (_e24 * _e63.z));
+    let _e75 = (bitcast<vec3<u32>>(_e71) & vec3(2139095040u));
+    let _e86 = (_e71 * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e75.x, _e75.y), _e75.z))))));
+    let _e90 = (_e86 * inverseSqrt(max(dot(_e86, _e86), 0.000000000000000000000000000000000000011754944f)));
+    let _e102 = -(varying0_);
+    let _e106 = (bitcast<vec3<u32>>(_e102) & vec3(2139095040u));
+    let _e117 = (_e102 * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e106.x, _e106.y), _e106.z))))));
+    let _e126 = (vec3<f32>(2f, 2f, 3f) - varying0_);
+    let _e130 = (bitcast<vec3<u32>>(_e126) & vec3(2139095040u));
+    let _e141 = (_e126 * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e130.x, _e130.y), _e130.z))))));
+    let _e145 = (_e141 * inverseSqrt(max(dot(_e141, _e141), 0.000000000000000000000000000000000000011754944f)));
+    let _e147 = max(dot(_e90, _e145), 0f);
+    let _e149 = (_e145 + (_e117 * inverseSqrt(max(dot(_e117, _e117), 0.000000000000000000000000000000000000011754944f))));
+    return vec4<f32>(clamp(((vec3(0.04f) + ((_e147 * vec3<f32>(0.7f, 0.7f, 0.75f)) + (select(0f, pow(max((dot(_e90, _e149) * inverseSqrt(max(dot(_e149, _e149), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 24f), (_e147 > 0f)) * vec3(0.6f)))) + (max(dot(_e90, vec3<f32>(-0.6666667f, -0.33333334f, 0.6666667f)), 0f) * vec3<f32>(0.14f, 0.14f, 0.225f))), vec3(0f), _e61), 1f);
 }

@@ -24,17 +24,17 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
 
 @fragment 
 fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>) -> @location(0) vec4<f32> {
-    let _e3 = abs(varying1_);
-    let _e15 = (varying1_ * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e3.x, _e3.y), _e3.z)) & 2139095040u))));
-    let _e20 = (_e15 * inverseSqrt(max(dot(_e15, _e15), 0.000000000000000000000000000000000000011754944f)));
-    let _e35 = -(varying0_);
-    let _e36 = abs(_e35);
-    let _e48 = (_e35 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e36.x, _e36.y), _e36.z)) & 2139095040u))));
-    let _e57 = (vec3<f32>(2f, 3f, 4f) - varying0_);
-    let _e58 = abs(_e57);
-    let _e70 = (_e57 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e58.x, _e58.y), _e58.z)) & 2139095040u))));
-    let _e74 = (_e70 * inverseSqrt(max(dot(_e70, _e70), 0.000000000000000000000000000000000000011754944f)));
-    let _e76 = max(dot(_e20, _e74), 0f);
-    let _e80 = (_e74 + (_e48 * inverseSqrt(max(dot(_e48, _e48), 0.000000000000000000000000000000000000011754944f))));
-    return vec4<f32>(clamp((vec3<f32>(0.01f, 0.01f, 0.016f) + ((_e76 * vec3<f32>(0.5f, 0.3f, 0.2f)) + (((_e76 * 6.7708335f) * pow(max((dot(_e20, _e80) * inverseSqrt(max(dot(_e80, _e80), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 48f)) * vec3(0.5f)))), vec3(0f), vec3(1f)), 1f);
+    let _e6 = (bitcast<vec3<u32>>(varying1_) & vec3(2139095040u));
+    let _e17 = (varying1_ * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e6.x, _e6.y), _e6.z))))));
+    let _e22 = (_e17 * inverseSqrt(max(dot(_e17, _e17), 0.000000000000000000000000000000000000011754944f)));
+    let _e37 = -(varying0_);
+    let _e41 = (bitcast<vec3<u32>>(_e37) & vec3(2139095040u));
+    let _e52 = (_e37 * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e41.x, _e41.y), _e41.z))))));
+    let _e61 = (vec3<f32>(2f, 3f, 4f) - varying0_);
+    let _e65 = (bitcast<vec3<u32>>(_e61) & vec3(2139095040u));
+    let _e76 = (_e61 * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e65.x, _e65.y), _e65.z))))));
+    let _e80 = (_e76 * inverseSqrt(max(dot(_e76, _e76), 0.000000000000000000000000000000000000011754944f)));
+    let _e82 = max(dot(_e22, _e80), 0f);
+    let _e86 = (_e80 + (_e52 * inverseSqrt(max(dot(_e52, _e52), 0.000000000000000000000000000000000000011754944f))));
+    return vec4<f32>(clamp((vec3<f32>(0.01f, 0.01f, 0.016f) + ((_e82 * vec3<f32>(0.5f, 0.3f, 0.2f)) + (((_e82 * 6.7708335f) * pow(max((dot(_e22, _e86) * inverseSqrt(max(dot(_e86, _e86), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 48f)) * vec3(0.5f)))), vec3(0f), vec3(1f)), 1f);
 }

@@ -24,25 +24,25 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
 
 @fragment 
 fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>) -> @location(0) vec4<f32> {
-    let _e3 = abs(varying1_);
-    let _e15 = (varying1_ * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e3.x, _e3.y), _e3.z)) & 2139095040u))));
-    let _e20 = (_e15 * inverseSqrt(max(dot(_e15, _e15), 0.000000000000000000000000000000000000011754944f)));
-    let _e27 = vec3(1f);
-    let _e33 = -(varying0_);
-    let _e34 = abs(_e33);
-    let _e46 = (_e33 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e34.x, _e34.y), _e34.z)) & 2139095040u))));
-    let _e50 = (_e46 * inverseSqrt(max(dot(_e46, _e46), 0.000000000000000000000000000000000000011754944f)));
-    let _e56 = (vec3<f32>(1f, 2f, 3f) - varying0_);
-    let _e57 = abs(_e56);
-    let _e62 = max(max(_e57.x, _e57.y), _e57.z);
-    let _e69 = (_e56 * bitcast<f32>((2130706432u - (bitcast<u32>(_e62) & 2139095040u))));
-    let _e70 = dot(_e69, _e69);
-    let _e72 = inverseSqrt(max(_e70, 0.000000000000000000000000000000000000011754944f));
-    let _e73 = (_e69 * _e72);
-    let _e84 = max(dot(_e20, _e73), 0f);
-    let _e86 = (_e73 + _e50);
-    let _e103 = vec3<f32>(-0.6666667f, 0.33333334f, 0.6666667f);
-    let _e105 = max(dot(_e20, _e103), 0f);
-    let _e113 = (_e103 + _e50);
-    return vec4<f32>(clamp(((vec3(0.04f) + ((1f / (1f + (((_e70 * _e72) * bitcast<f32>((bitcast<u32>(_e62) & 2139095040u))) * 0.05f))) * ((_e84 * vec3<f32>(0.2f, 0.5f, 0.3f)) + (select(0f, pow(max((dot(_e20, _e86) * inverseSqrt(max(dot(_e86, _e86), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 96f), (_e84 > 0f)) * _e27)))) + ((_e105 * vec3<f32>(0.04f, 0.1f, 0.09f)) + (select(0f, pow(max((dot(_e20, _e113) * inverseSqrt(max(dot(_e113, _e113), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 96f), (_e105 > 0f)) * vec3(0.3f)))), vec3(0f), _e27), 1f);
+    let _e6 = (bitcast<vec3<u32>>(varying1_) & vec3(2139095040u));
+    let _e17 = (varying1_ * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e6.x, _e6.y), _e6.z))))));
+    let _e22 = (_e17 * inverseSqrt(max(dot(_e17, _e17), 0.000000000000000000000000000000000000011754944f)));
+    let _e29 = vec3(1f);
+    let _e35 = -(varying0_);
+    let _e39 = (bitcast<vec3<u32>>(_e35) & vec3(2139095040u));
+    let _e50 = (_e35 * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e39.x, _e39.y), _e39.z))))));
+    let _e54 = (_e50 * inverseSqrt(max(dot(_e50, _e50), 0.000000000000000000000000000000000000011754944f)));
+    let _e60 = (vec3<f32>(1f, 2f, 3f) - varying0_);
+    let _e64 = (bitcast<vec3<u32>>(_e60) & vec3(2139095040u));
+    let _e70 = bitcast<f32>(max(max(_e64.x, _e64.y), _e64.z));
+    let _e75 = (_e60 * bitcast<f32>((2130706432u - bitcast<u32>(_e70))));
+    let _e76 = dot(_e75, _e75);
+    let _e78 = inverseSqrt(max(_e76, 0.000000000000000000000000000000000000011754944f));
+    let _e79 = (_e75 * _e78);
+    let _e86 = max(dot(_e22, _e79), 0f);
+    let _e88 = (_e79 + _e54);
+    let _e105 = vec3<f32>(-0.6666667f, 0.33333334f, 0.6666667f);
+    let _e107 = max(dot(_e22, _e105), 0f);
+    let _e115 = (_e105 + _e54);
+    return vec4<f32>(clamp(((vec3(0.04f) + ((1f / (1f + (((_e76 * _e78) * _e70) * 0.05f))) * ((_e86 * vec3<f32>(0.2f, 0.5f, 0.3f)) + (select(0f, pow(max((dot(_e22, _e88) * inverseSqrt(max(dot(_e88, _e88), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 96f), (_e86 > 0f)) * _e29)))) + ((_e107 * vec3<f32>(0.04f, 0.1f, 0.09f)) + (select(0f, pow(max((dot(_e22, _e115) * inverseSqrt(max(dot(_e115, _e115), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 96f), (_e107 > 0f)) * vec3(0.3f)))), vec3(0f), _e29), 1f);
 }

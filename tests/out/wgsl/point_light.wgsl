@@ -24,10 +24,10 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
 
 @fragment 
 fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>) -> @location(0) vec4<f32> {
-    let _e3 = abs(varying1_);
-    let _e15 = (varying1_ * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e3.x, _e3.y), _e3.z)) & 2139095040u))));
-    let _e34 = (vec3<f32>(2.5f, 1.5f, -1.5f) - varying0_);
-    let _e35 = abs(_e34);
-    let _e47 = (_e34 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e35.x, _e35.y), _e35.z)) & 2139095040u))));
-    return vec4<f32>(clamp((vec3(0.005f) + (max(dot((_e15 * inverseSqrt(max(dot(_e15, _e15), 0.000000000000000000000000000000000000011754944f))), (_e47 * inverseSqrt(max(dot(_e47, _e47), 0.000000000000000000000000000000000000011754944f)))), 0f) * vec3<f32>(0.85f, 0.85f, 0.8f))), vec3(0f), vec3(1f)), 1f);
+    let _e6 = (bitcast<vec3<u32>>(varying1_) & vec3(2139095040u));
+    let _e17 = (varying1_ * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e6.x, _e6.y), _e6.z))))));
+    let _e36 = (vec3<f32>(2.5f, 1.5f, -1.5f) - varying0_);
+    let _e40 = (bitcast<vec3<u32>>(_e36) & vec3(2139095040u));
+    let _e51 = (_e36 * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e40.x, _e40.y), _e40.z))))));
+    return vec4<f32>(clamp((vec3(0.005f) + (max(dot((_e17 * inverseSqrt(max(dot(_e17, _e17), 0.000000000000000000000000000000000000011754944f))), (_e51 * inverseSqrt(max(dot(_e51, _e51), 0.000000000000000000000000000000000000011754944f)))), 0f) * vec3<f32>(0.85f, 0.85f, 0.8f))), vec3(0f), vec3(1f)), 1f);
 }

@@ -31,24 +31,24 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>, @lo
 
 @fragment 
 fn fs_main(@location(0) varying0_: vec3<f32>, @location(1) varying1_: vec3<f32>, @location(2) varying2_: vec2<f32>) -> @location(0) vec4<f32> {
-    let _e4 = abs(varying1_);
-    let _e16 = (varying1_ * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e4.x, _e4.y), _e4.z)) & 2139095040u))));
-    let _e21 = (_e16 * inverseSqrt(max(dot(_e16, _e16), 0.000000000000000000000000000000000000011754944f)));
-    let _e34 = textureSample(diffuse_map, texture_sampler, varying2_);
-    let _e35 = _e34.xyz;
-    let _e38 = (vec3(0.9f) * _e35);
-    let _e41 = textureSample(specular_map, texture_sampler, varying2_);
-    let _e46 = -(varying0_);
-    let _e47 = abs(_e46);
-    let _e59 = (_e46 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e47.x, _e47.y), _e47.z)) & 2139095040u))));
-    let _e69 = (vec3<f32>(1f, 2f, 3f) - varying0_);
-    let _e70 = abs(_e69);
-    let _e75 = max(max(_e70.x, _e70.y), _e70.z);
-    let _e82 = (_e69 * bitcast<f32>((2130706432u - (bitcast<u32>(_e75) & 2139095040u))));
-    let _e83 = dot(_e82, _e82);
-    let _e85 = inverseSqrt(max(_e83, 0.000000000000000000000000000000000000011754944f));
-    let _e86 = (_e82 * _e85);
-    let _e97 = max(dot(_e21, _e86), 0f);
-    let _e99 = (_e86 + (_e59 * inverseSqrt(max(dot(_e59, _e59), 0.000000000000000000000000000000000000011754944f))));
-    return vec4<f32>(clamp(((((vec3(0.3f) * _e35) * vec3(0.2f)) + ((1f / (1f + (((_e83 * _e85) * bitcast<f32>((bitcast<u32>(_e75) & 2139095040u))) * 0.05f))) * ((_e97 * _e38) + (select(0f, pow(max((dot(_e21, _e99) * inverseSqrt(max(dot(_e99, _e99), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 32f), (_e97 > 0f)) * _e41.xyz)))) + (max(dot(_e21, vec3<f32>(-0.6666667f, 0.33333334f, 0.6666667f)), 0f) * (_e38 * vec3<f32>(0.3f, 0.3f, 0.4f)))), vec3(0f), vec3(1f)), _e34.w);
+    let _e7 = (bitcast<vec3<u32>>(varying1_) & vec3(2139095040u));
+    let _e18 = (varying1_ * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e7.x, _e7.y), _e7.z))))));
+    let _e23 = (_e18 * inverseSqrt(max(dot(_e18, _e18), 0.000000000000000000000000000000000000011754944f)));
+    let _e36 = textureSample(diffuse_map, texture_sampler, varying2_);
+    let _e37 = _e36.xyz;
+    let _e40 = (vec3(0.9f) * _e37);
+    let _e43 = textureSample(specular_map, texture_sampler, varying2_);
+    let _e48 = -(varying0_);
+    let _e52 = (bitcast<vec3<u32>>(_e48) & vec3(2139095040u));
+    let _e63 = (_e48 * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e52.x, _e52.y), _e52.z))))));
+    let _e73 = (vec3<f32>(1f, 2f, 3f) - varying0_);
+    let _e77 = (bitcast<vec3<u32>>(_e73) & vec3(2139095040u));
+    let _e83 = bitcast<f32>(max(max(_e77.x, _e77.y), _e77.z));
+    let _e88 = (_e73 * bitcast<f32>((2130706432u - bitcast<u32>(_e83))));
+    let _e89 = dot(_e88, _e88);
+    let _e91 = inverseSqrt(max(_e89, 0.000000000000000000000000000000000000011754944f));
+    let _e92 = (_e88 * _e91);
+    let _e99 = max(dot(_e23, _e92), 0f);
+    let _e101 = (_e92 + (_e63 * inverseSqrt(max(dot(_e63, _e63), 0.000000000000000000000000000000000000011754944f))));
+    return vec4<f32>(clamp(((((vec3(0.3f) * _e37) * vec3(0.2f)) + ((1f / (1f + (((_e89 * _e91) * _e83) * 0.05f))) * ((_e99 * _e40) + (select(0f, pow(max((dot(_e23, _e101) * inverseSqrt(max(dot(_e101, _e101), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 32f), (_e99 > 0f)) * _e43.xyz)))) + (max(dot(_e23, vec3<f32>(-0.6666667f, 0.33333334f, 0.6666667f)), 0f) * (_e40 * vec3<f32>(0.3f, 0.3f, 0.4f)))), vec3(0f), vec3(1f)), _e36.w);
 }

@@ -25,13 +25,13 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
     let _e37 = vec3(0.57735026f);
     let _e39 = max(dot(_e14, _e37), 0f);
     let _e59 = (vec3<f32>(-2f, 0f, -2f) - _e11.xyz);
-    let _e60 = abs(_e59);
-    let _e72 = (_e59 * bitcast<f32>((2130706432u - (bitcast<u32>(max(max(_e60.x, _e60.y), _e60.z)) & 2139095040u))));
-    let _e76 = (_e72 * inverseSqrt(max(dot(_e72, _e72), 0.000000000000000000000000000000000000011754944f)));
-    let _e78 = max(dot(_e14, _e76), 0f);
-    let _e86 = (_e76 + vec3<f32>(0f, 0f, 1f));
-    let _e106 = -(_e14);
-    return VertexOutput((_e6 * _e11), vec4<f32>(clamp(((vec3<f32>(0.01f, 0.01f, 0.04f) + ((_e39 * vec3<f32>(0.1f, 0.2f, 0.8f)) + (select(0f, pow(max((dot(_e14, vec3<f32>(0.57735026f, 0.57735026f, 1.5773503f)) * 0.56301624f), 0.000000000000000000000000000000000000011754944f), 40f), (_e39 > 0f)) * vec3(0.8f)))) + ((_e78 * vec3<f32>(0.05f, 0.1f, 0.4f)) + (select(0f, pow(max((dot(_e14, _e86) * inverseSqrt(max(dot(_e86, _e86), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 40f), (_e78 > 0f)) * vec3(0.4f)))), _e23, _e34), 1f), vec4<f32>(clamp(((vec3<f32>(0.04f, 0.02f, 0f) + (max(dot(_e106, _e37), 0f) * vec3<f32>(0.8f, 0.4f, 0.1f))) + (max(dot(_e106, _e76), 0f) * vec3<f32>(0.4f, 0.2f, 0.05f))), _e23, _e34), 0.5f));
+    let _e63 = (bitcast<vec3<u32>>(_e59) & vec3(2139095040u));
+    let _e74 = (_e59 * bitcast<f32>((2130706432u - bitcast<u32>(bitcast<f32>(max(max(_e63.x, _e63.y), _e63.z))))));
+    let _e78 = (_e74 * inverseSqrt(max(dot(_e74, _e74), 0.000000000000000000000000000000000000011754944f)));
+    let _e80 = max(dot(_e14, _e78), 0f);
+    let _e88 = (_e78 + vec3<f32>(0f, 0f, 1f));
+    let _e108 = -(_e14);
+    return VertexOutput((_e6 * _e11), vec4<f32>(clamp(((vec3<f32>(0.01f, 0.01f, 0.04f) + ((_e39 * vec3<f32>(0.1f, 0.2f, 0.8f)) + (select(0f, pow(max((dot(_e14, vec3<f32>(0.57735026f, 0.57735026f, 1.5773503f)) * 0.56301624f), 0.000000000000000000000000000000000000011754944f), 40f), (_e39 > 0f)) * vec3(0.8f)))) + ((_e80 * vec3<f32>(0.05f, 0.1f, 0.4f)) + (select(0f, pow(max((dot(_e14, _e88) * inverseSqrt(max(dot(_e88, _e88), 0.000000000000000000000000000000000000011754944f))), 0.000000000000000000000000000000000000011754944f), 40f), (_e80 > 0f)) * vec3(0.4f)))), _e23, _e34), 1f), vec4<f32>(clamp(((vec3<f32>(0.04f, 0.02f, 0f) + (max(dot(_e108, _e37), 0f) * vec3<f32>(0.8f, 0.4f, 0.1f))) + (max(dot(_e108, _e78), 0f) * vec3<f32>(0.4f, 0.2f, 0.05f))), _e23, _e34), 0.5f));
 }
 
 @fragment 

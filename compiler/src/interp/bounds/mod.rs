@@ -367,14 +367,16 @@ pub fn apply(expr: &Expr, ty: Type, args: &[&Bound]) -> Bound {
                         hi: crate::ir::binade_scale(a.lo),
                     }
                 }),
-                // Exact, and rising with |x|.
-                Unary::Binade => (0..n).for_each(|i| {
-                    let a = abs(v[i]);
-                    out[i] = Interval {
-                        lo: crate::ir::binade(a.lo),
-                        hi: crate::ir::binade(a.hi),
+                // Exact, and rising with each |xᵢ|.
+                Unary::MaxBinade => {
+                    let (mut lo, mut hi) = (0.0f64, 0.0f64);
+                    for x in &v[..n] {
+                        let a = abs(*x);
+                        lo = lo.max(crate::ir::binade(a.lo));
+                        hi = hi.max(crate::ir::binade(a.hi));
                     }
-                }),
+                    return Float([Interval { lo, hi }, zero, zero, zero], 1);
+                }
                 Unary::Length => return Float([f.length(&v[..n]), zero, zero, zero], 1),
                 Unary::Normalize => out[..n].copy_from_slice(&f.normalize(&v[..n])),
             }
