@@ -767,6 +767,10 @@ fn the_module_form_is_wgsl_functions() {
         !text.contains("@vertex") && !text.contains("@fragment"),
         "{text}"
     );
+    // WGSL is the module form's only target, so it needs no -t.
+    let implied = lightc(&["compile", "specs/per_fragment.ron", "--form", "module"]);
+    assert_eq!(implied.status.code(), Some(0), "{}", stderr(&implied));
+    assert_eq!(stdout(&implied), text);
     // GLSL and SPIR-V have whole shaders only: bad usage, saying so.
     for target in ["glsl", "spirv-asm"] {
         let out = lightc(&[

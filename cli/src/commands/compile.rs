@@ -67,12 +67,14 @@ fn module_form_is_wgsl(args: &CompileArgs, target: Target) -> anyhow::Result<()>
 }
 
 /// The target and GLSL stage: `--target` and `--stage` where given, else
-/// what `-o`'s extension names.
+/// what `-o`'s extension names, else WGSL for the module form (its only
+/// target).
 fn target_and_stage(args: &CompileArgs) -> anyhow::Result<(Target, Option<Stage>)> {
     let inferred = args.output.as_deref().and_then(Target::from_extension);
     let target = match (args.target, inferred) {
         (Some(target), _) => target,
         (None, Some((target, _))) => target,
+        (None, None) if args.form == FormArg::Module => Target::Wgsl,
         (None, None) => {
             return Err(usage(match &args.output {
                 Some(path) => format!(
