@@ -176,23 +176,26 @@ fn binary<R: Real>(op: Binary, ty: Type, q: fn(R) -> R, a: &Value<R>, b: &Value<
     }
 }
 
-/// [`Unary::BinadeScale`] of `x` rounded to f32, as the GPU computes it
-/// (a magnitude beyond f32's is taken as f32's largest, so the function is
-/// monotone over every `f64`: interval bounds use it too).
+/// The exponent field of `|x|` rounded to f32, as the GPU's
+/// `bitcast<u32>(x) & 0x7F800000` reads it. A magnitude beyond f32's is
+/// taken as f32's largest, so that the functions below are monotone over
+/// every `f64` (interval bounds use them too).
+fn exponent_field(x: f64) -> u32 {
+    (x.abs().min(f64::from(f32::MAX)) as f32).to_bits() & 0x7F80_0000
+}
+
+/// [`Unary::BinadeScale`] of `x` rounded to f32, as the GPU computes it.
 pub fn binade_scale(x: f64) -> f64 {
-    let bits = (x.abs().min(f64::from(f32::MAX)) as f32).to_bits();
     f64::from(f32::from_bits(
-        0x7F00_0000u32.wrapping_sub(bits & 0x7F80_0000),
+        0x7F00_0000u32.wrapping_sub(exponent_field(x)),
     ))
 }
 
 /// The power of two `2ᵉ ≤ |x| < 2ᵉ⁺¹` of `x` rounded to f32, from its
-/// exponent bits as the GPU takes them ([`Unary::MaxBinade`] of a scalar;
-/// 0 for 0 and subnormals; a magnitude beyond f32's taken as f32's
-/// largest, as in [`binade_scale`]).
+/// exponent field ([`Unary::MaxBinade`] of a scalar; 0 for 0 and
+/// subnormals).
 pub fn binade(x: f64) -> f64 {
-    let bits = (x.abs().min(f64::from(f32::MAX)) as f32).to_bits();
-    f64::from(f32::from_bits(bits & 0x7F80_0000))
+    f64::from(f32::from_bits(exponent_field(x)))
 }
 
 #[cfg(test)]

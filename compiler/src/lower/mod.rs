@@ -667,14 +667,19 @@ impl<'a> FunctionLowerer<'a> {
         }
     }
 
+    /// `bitcast<u32>` or `bitcast<f32>` of `x`, by `kind`.
+    fn bitcast(&mut self, x: Handle<Expression>, kind: naga::ScalarKind) -> Handle<Expression> {
+        self.emitted(Expression::As {
+            expr: x,
+            kind,
+            convert: None,
+        })
+    }
+
     /// `bitcast<u32>(x) & 0x7F800000u`, component-wise: the exponent field.
     fn exponent_bits(&mut self, x: Handle<Expression>, width: usize) -> Handle<Expression> {
         let mask = self.uint_literal(0x7F80_0000, width);
-        let bits = self.emitted(Expression::As {
-            expr: x,
-            kind: naga::ScalarKind::Uint,
-            convert: None,
-        });
+        let bits = self.bitcast(x, naga::ScalarKind::Uint);
         self.emitted(Expression::Binary {
             op: naga::BinaryOperator::And,
             left: bits,
@@ -695,22 +700,14 @@ impl<'a> FunctionLowerer<'a> {
         let exponent = if mask {
             self.exponent_bits(x, width)
         } else {
-            self.emitted(Expression::As {
-                expr: x,
-                kind: naga::ScalarKind::Uint,
-                convert: None,
-            })
+            self.bitcast(x, naga::ScalarKind::Uint)
         };
         let scale = self.emitted(Expression::Binary {
             op: naga::BinaryOperator::Subtract,
             left: base,
             right: exponent,
         });
-        self.emitted(Expression::As {
-            expr: scale,
-            kind: naga::ScalarKind::Float,
-            convert: None,
-        })
+        self.bitcast(scale, naga::ScalarKind::Float)
     }
 
     /// [`Unary::MaxBinade`]: the unsigned `max` of the components'
@@ -737,11 +734,7 @@ impl<'a> FunctionLowerer<'a> {
                 });
             }
         }
-        self.emitted(Expression::As {
-            expr: most,
-            kind: naga::ScalarKind::Float,
-            convert: None,
-        })
+        self.bitcast(most, naga::ScalarKind::Float)
     }
 
     fn literal(&mut self, c: Const) -> Handle<Expression> {
@@ -889,9 +882,10 @@ impl<'a> FunctionLowerer<'a> {
             Expr::Unary(Unary::BinadeScale, x) => {
                 let arg = v(x);
                 let width = self.program.node(x).ty.width().unwrap_or(1) as usize;
-                // A MaxBinade is its exponent field already: no mask.
-                let masked = matches!(self.program.node(x).expr, Expr::Unary(Unary::MaxBinade, _));
-                self.binade_scale(arg, width, !masked)
+                // A MaxBinade is an exponent field already: no mask.
+                let exponent_only =
+                    matches!(self.program.node(x).expr, Expr::Unary(Unary::MaxBinade, _));
+                self.binade_scale(arg, width, !exponent_only)
             }
             Expr::Unary(Unary::MaxBinade, x) => {
                 let arg = v(x);
