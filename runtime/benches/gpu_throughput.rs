@@ -207,8 +207,9 @@ fn main() {
         // Each shader draws into COPIES frames of its own in turn.
         // Made copy by copy, every shader's first, then every shader's
         // second, …: made shader by shader, the first shader's frames were
-        // the first memory the driver handed out, and the hand-written
-        // shader timed against itself measured 0.96–0.97 in every run.
+        // the first memory the driver handed out (and, with the old fixed
+        // round order, the hand-written shader timed against itself gave
+        // 0.96–0.97 in every scene of one run).
         let mut copies: Vec<Vec<Frame>> = sources.iter().map(|_| Vec::new()).collect();
         for _ in 0..COPIES {
             for (c, source) in copies.iter_mut().zip(&sources) {
@@ -263,16 +264,19 @@ fn main() {
             )
         };
         let (hand_median, hand_fastest, hand_cpu, hand_cpu_fastest) = stats(0);
-        // The run's noise: how far the hand-written shader timed again is
-        // from itself, by the measure the goals read.
-        let noise = {
-            let (again, _, again_cpu, _) = stats(1);
-            match (again_cpu, hand_cpu) {
+        // What the goals read: shader `k`'s median round over the
+        // hand-written one's, by CPU time where the system reports it,
+        // else by the wall clock.
+        let goal_ratio = |k: usize| {
+            let (median, _, cpu, _) = stats(k);
+            match (cpu, hand_cpu) {
                 (Some(c), Some(h)) => c.as_secs_f64() / h.as_secs_f64(),
-                _ => again.as_secs_f64() / hand_median.as_secs_f64(),
+                _ => median.as_secs_f64() / hand_median.as_secs_f64(),
             }
         };
-        let noise = (noise - 1.0).abs();
+        // The run's noise: how far the hand-written shader timed again is
+        // from itself.
+        let noise = (goal_ratio(1) - 1.0).abs();
         for (k, name) in names.iter().enumerate() {
             let (median, fastest, cpu, cpu_fastest) = stats(k);
             let ratio = median.as_secs_f64() / hand_median.as_secs_f64();
@@ -309,7 +313,7 @@ fn main() {
                     } else {
                         1.05
                     };
-                    let r = cpu_ratio.unwrap_or(ratio);
+                    let r = goal_ratio(k);
                     let verdict = if r <= limit {
                         "met".to_string()
                     } else if r <= limit + noise {

@@ -206,13 +206,12 @@ pub fn alternate_copies(
 /// The order in which round `round` draws `n` shaders: the list rotated
 /// by one place every two rounds, and reversed every other round.
 ///
-/// Where a shader sits in the round can cost it: on lavapipe the first
-/// and last draws after a wait measured a few per cent slower than the
-/// rest, which, with a fixed order reversed every other round, kept the
-/// first shader (the benches' baseline) at an end always and biased every
-/// ratio to it (the baseline timed twice gave 0.96–0.97 in every scene).
-/// Rotated, every shader takes every place equally often over `2n`
-/// rounds, and each pair of neighbours is drawn in both orders.
+/// A fixed order reversed every other round keeps the first shader (the
+/// benches' baseline) at an end of every round, so whatever a round's end
+/// costs falls on it alone: in one run with that order the baseline timed
+/// against its own copy gave 0.96–0.97 in every scene. Rotated, every
+/// shader takes every place equally often over `2n` rounds, and each pair
+/// of neighbours is drawn in both orders.
 pub fn round_order(n: usize, round: usize) -> Vec<usize> {
     let shift = (round / 2) % n.max(1);
     let mut order: Vec<usize> = (0..n).map(|i| (i + shift) % n).collect();
